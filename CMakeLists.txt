@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.20)
+project(kosei VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(KOSEI_BUILD_VIEWER "Build the OpenGL viewer and render library" ON)
+option(KOSEI_BUILD_TESTS "Build the test suite" ON)
+option(KOSEI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Warnings are errors on the project's own targets only (dependencies are system headers).
+function(kosei_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                           -Wno-sign-conversion -Werror)
+endfunction()
+
+if(KOSEI_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(cli)
+if(KOSEI_BUILD_VIEWER)
+  find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+  find_package(glfw3 3.3 REQUIRED)
+  find_package(glm REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  add_subdirectory(render)
+  add_subdirectory(app)
+endif()
+if(KOSEI_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

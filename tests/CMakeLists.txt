@@ -1,0 +1,13 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Core tests: one executable; each *_test.cpp is named after the concept it tests.
+file(GLOB KOSEI_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(kosei_tests ${KOSEI_CORE_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/test_data.cpp)
+target_link_libraries(kosei_tests PRIVATE kosei_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(kosei_tests PRIVATE
+  KOSEI_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  KOSEI_CLI_PATH="$<TARGET_FILE:kosei-cli>")
+kosei_warnings(kosei_tests)
+add_dependencies(kosei_tests kosei-cli)
+gtest_discover_tests(kosei_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

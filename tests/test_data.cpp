@@ -1,0 +1,38 @@
+#include "tests/test_data.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <random>
+
+namespace kosei::testing {
+
+std::string shared_data(const std::string& relative) {
+  return (std::filesystem::path(KOSEI_SHARED_DATA_DIR) / relative).lexically_normal().string();
+}
+
+std::vector<std::string> shared_bvh_files() {
+  std::vector<std::string> out;
+  std::error_code ec;
+  const std::filesystem::path root(KOSEI_SHARED_DATA_DIR);
+  if (!std::filesystem::exists(root, ec)) return out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root, ec))
+    if (e.is_regular_file() && e.path().extension() == ".bvh")
+      out.push_back(e.path().lexically_normal().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool in_ci() {
+  const char* ci = std::getenv("CI");
+  return ci != nullptr && std::string(ci) == "true";
+}
+
+std::filesystem::path temp_dir(const std::string& tag) {
+  std::random_device rd;
+  auto dir = std::filesystem::temp_directory_path() /
+             ("kosei-test-" + tag + "-" + std::to_string(rd()));
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+}  // namespace kosei::testing

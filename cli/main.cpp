@@ -1,2 +1,35 @@
-// Placeholder entry replaced by the real CLI in this same change set.
-int main() { return 0; }
+// kosei-cli: the headless command-line tool. Links only the core library.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: kosei-cli <command> [arguments]\n"
+    "commands:\n"
+    "  info FILE              print a JSON summary of a motion file\n"
+    "  convert IN OUT         convert a motion file (format from the extension)\n"
+    "  demo -o DIR            write the built-in demo pair as two BVH files\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << kUsage;
+    return 2;
+  }
+  const std::string command = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  if (command == "info") return kosei::cli::run_info(args);
+  if (command == "convert") return kosei::cli::run_convert(args);
+  if (command == "demo") return kosei::cli::run_demo(args);
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::cout << kUsage;
+    return 0;
+  }
+  std::cerr << "kosei-cli: unknown command '" << command << "'\n" << kUsage;
+  return 2;
+}

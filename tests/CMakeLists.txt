@@ -11,3 +11,7 @@ target_compile_definitions(kosei_tests PRIVATE
 kosei_warnings(kosei_tests)
 add_dependencies(kosei_tests kosei-cli)
 gtest_discover_tests(kosei_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+if(KOSEI_BUILD_VIEWER)
+  add_subdirectory(viewer)
+endif()

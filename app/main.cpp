@@ -1,0 +1,27 @@
+// kosei: the viewer. main() only wires things together: options, scene, window or headless.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/app_state.h"
+#include "app/headless.h"
+#include "app/options.h"
+#include "app/performers.h"
+#include "app/viewer_app.h"
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  const kosei::Result<kosei::Options> options = kosei::parse_options(args);
+  if (!options) {
+    std::cerr << options.error().what() << "\n" << kosei::usage_text();
+    return 2;
+  }
+  if (options->help) {
+    std::cout << kosei::usage_text();
+    return 0;
+  }
+  kosei::AppState state;
+  kosei::load_scene(state, *options);
+  return options->headless ? kosei::run_headless(*options, state)
+                           : kosei::run_viewer(*options, state);
+}

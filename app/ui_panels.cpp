@@ -1,0 +1,230 @@
+#include "app/ui_panels.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string_view>
+
+namespace kosei {
+
+namespace {
+
+constexpr float kPanelWidth = 330.0f;
+constexpr float kTransportHeight = 64.0f;
+constexpr float kMargin = 12.0f;
+
+ImU32 colour_u32(const glm::vec3& c, float alpha = 1.0f) {
+  return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, alpha));
+}
+
+ImVec4 dim_text() { return ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]; }
+
+// Space toggles playback, Left/Right step one frame, Home jumps to the start, Tab shows or
+// hides the scene panel.
+void handle_shortcuts(AppState& state, const Timeline& timeline) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;
+  Playback& playback = state.playback;
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false))
+    playback.playing = !playback.playing;
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) step_playback(playback, timeline, -1);
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) step_playback(playback, timeline, 1);
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Tab), false))
+    state.view.show_panel = !state.view.show_panel;
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Home), false)) {
+    playback.time = 0.0;
+    playback.playing = false;
+  }
+}
+
+void performer_details(Performer& p, int index, Requests& requests) {
+  ImGui::PushID(index);
+  ImGui::ColorButton("##colour", ImVec4(p.colour.r, p.colour.g, p.colour.b, 1.0f),
+                     ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoDragDrop, ImVec2(14, 14));
+  ImGui::SameLine();
+  ImGui::Checkbox("##visible", &p.visible);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("show or hide this performer");
+  ImGui::SameLine();
+  ImGui::TextUnformatted(p.name.c_str());
+  ImGui::Indent(26.0f);
+  ImGui::PushStyleColor(ImGuiCol_Text, dim_text());
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextUnformatted(p.source.c_str());
+  ImGui::PopTextWrapPos();
+  const Motion& m = p.motion;
+  ImGui::Text("%d joints  %d fr  %.0f fps  %.1f s  %.2f m", m.joint_count(), m.frame_count,
+              m.fps(), m.duration(), p.stature * p.unit.metres_per_unit);
+  ImGui::PopStyleColor();
+  if (ImGui::Checkbox("mirror", &p.mirrored)) requests.remirror = true;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("swap left and right (partner dances)");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(64.0f);
+  if (ImGui::BeginCombo("file unit", p.unit.name)) {
+    for (const LengthUnit& unit : length_units()) {
+      if (ImGui::Selectable(unit.name, std::string_view(unit.name) == p.unit.name)) {
+        p.unit = unit;
+        requests.relayout = requests.frame_camera = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::Unindent(26.0f);
+  ImGui::PopID();
+}
+
+void view_section(AppState& state) {
+  ViewOptions& view = state.view;
+  if (ImGui::Checkbox("side by side", &view.side_by_side))
+    state.requests.relayout = state.requests.frame_camera = true;
+  ImGui::SameLine(150.0f);
+  ImGui::Checkbox("names", &view.show_labels);
+  ImGui::Checkbox("floor", &view.show_floor);
+  ImGui::SameLine(150.0f);
+  ImGui::Checkbox("shadows", &view.show_shadows);
+  ImGui::Checkbox("follow", &view.follow);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the camera moves with the performers");
+  ImGui::SameLine(150.0f);
+  ImGui::Checkbox("trails", &view.show_trails);
+  ImGui::SetNextItemWidth(-1.0f);
+  ImGui::SliderFloat("##trail", &view.trail_seconds, 0.1f, 3.0f, "trail %.1f s");
+  ImGui::SetNextItemWidth(-1.0f);
+  ImGui::SliderFloat("##thickness", &view.bone_thickness, 0.3f, 2.5f, "bone thickness %.2f");
+  if (ImGui::Button("Frame all", ImVec2(-1.0f, 0.0f))) state.requests.frame_camera = true;
+}
+
+void scene_panel(AppState& state) {
+  ImGui::SetNextWindowPos(ImVec2(kMargin, kMargin), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, 0.0f), ImGuiCond_Always);
+  ImGui::SetNextWindowSizeConstraints(
+      ImVec2(kPanelWidth, 0.0f),
+      ImVec2(kPanelWidth, ImGui::GetIO().DisplaySize.y - kTransportHeight - 3.0f * kMargin));
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
+                                 ImGuiWindowFlags_AlwaysAutoResize;
+  if (!ImGui::Begin("Scene", nullptr, flags)) {
+    ImGui::End();
+    return;
+  }
+  ImGui::Text("kosei");
+  ImGui::SameLine();
+  ImGui::TextColored(dim_text(), "dance style viewer");
+  ImGui::Separator();
+  ImGui::TextColored(dim_text(), "PERFORMERS");
+  if (state.performers.empty()) ImGui::TextColored(dim_text(), "nothing loaded");
+  for (size_t i = 0; i < state.performers.size(); ++i)
+    performer_details(state.performers[i], static_cast<int>(i), state.requests);
+  ImGui::Separator();
+  ImGui::TextColored(dim_text(), "VIEW");
+  view_section(state);
+  if (!state.errors.empty()) {
+    ImGui::Separator();
+    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.42f, 1.0f), "ERRORS");
+    ImGui::PushTextWrapPos(0.0f);
+    for (const std::string& e : state.errors)
+      ImGui::TextColored(ImVec4(1.0f, 0.62f, 0.58f, 1.0f), "%s", e.c_str());
+    ImGui::PopTextWrapPos();
+  }
+  ImGui::Separator();
+  ImGui::TextColored(dim_text(), "drag orbit, shift/middle pan, wheel zoom");
+  ImGui::TextColored(dim_text(), "space play, arrows step, tab panel  %5.1f ms",
+                     state.stats.frame_ms);
+  ImGui::End();
+}
+
+void transport_buttons(AppState& state, const Timeline& timeline) {
+  Playback& playback = state.playback;
+  const ImVec2 button(34.0f, 0.0f);
+  if (ImGui::Button("|<", button)) {
+    playback.time = 0.0;
+    playback.playing = false;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("<", button)) step_playback(playback, timeline, -1);
+  ImGui::SameLine();
+  if (ImGui::Button(playback.playing ? "Pause" : "Play", ImVec2(64.0f, 0.0f)))
+    playback.playing = !playback.playing;
+  ImGui::SameLine();
+  if (ImGui::Button(">", button)) step_playback(playback, timeline, 1);
+  ImGui::SameLine();
+  if (ImGui::Button(">|", button)) {
+    playback.time = timeline.duration;
+    playback.playing = false;
+  }
+  ImGui::SameLine();
+  ImGui::Checkbox("loop", &playback.loop);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(110.0f);
+  ImGui::SliderFloat("##speed", &playback.speed, 0.1f, 2.0f, "speed %.2fx");
+  playback.speed = std::clamp(playback.speed, 0.05f, 4.0f);
+}
+
+void transport_bar(AppState& state, const Timeline& timeline) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(kMargin, display.y - kTransportHeight - kMargin), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(display.x - 2.0f * kMargin, kTransportHeight), ImGuiCond_Always);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
+                                 ImGuiWindowFlags_NoScrollbar;
+  if (!ImGui::Begin("Transport", nullptr, flags)) {
+    ImGui::End();
+    return;
+  }
+  ImGui::SetCursorPosY(0.5f * (kTransportHeight - ImGui::GetFrameHeight()));
+  transport_buttons(state, timeline);
+  ImGui::SameLine();
+  Playback& playback = state.playback;
+  const int frame = timeline_frame(timeline, playback.time);
+  char info[96];
+  std::snprintf(info, sizeof info, "frame %d / %d   %.3f / %.3f s", frame + 1, timeline.frame_count,
+                playback.time, timeline.duration);
+  const float info_width = ImGui::CalcTextSize(info).x;
+  ImGui::SetNextItemWidth(std::max(80.0f, ImGui::GetContentRegionAvail().x - info_width - 16.0f));
+  float t = static_cast<float>(playback.time);
+  if (ImGui::SliderFloat("##time", &t, 0.0f, static_cast<float>(timeline.duration), "")) {
+    playback.time = std::clamp(static_cast<double>(t), 0.0, timeline.duration);
+    playback.playing = false;
+  }
+  ImGui::SameLine();
+  ImGui::TextUnformatted(info);
+  ImGui::End();
+}
+
+// Names above the heads, in pills of the performer's colour, behind every window.
+void draw_labels(const std::vector<Label>& labels, const CameraView& view) {
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  for (const Label& label : labels) {
+    glm::vec2 at;
+    if (!project_to_screen(view, label.anchor, at)) continue;
+    const ImVec2 size = ImGui::CalcTextSize(label.text.c_str());
+    const ImVec2 lo(std::round(at.x - 0.5f * size.x - 8.0f), std::round(at.y - size.y - 6.0f));
+    const ImVec2 hi(lo.x + size.x + 16.0f, lo.y + size.y + 6.0f);
+    draw->AddRectFilled(lo, hi, colour_u32(glm::vec3(0.06f, 0.065f, 0.08f), 0.78f), 7.0f);
+    draw->AddRect(lo, hi, colour_u32(label.colour, 0.9f), 7.0f, 0, 1.5f);
+    draw->AddText(ImVec2(lo.x + 8.0f, lo.y + 3.0f), colour_u32(label.colour), label.text.c_str());
+  }
+}
+
+}  // namespace
+
+ScreenRegion free_view_region(const ViewOptions& view, int width, int height) {
+  const float w = static_cast<float>(std::max(width, 1));
+  const float h = static_cast<float>(std::max(height, 1));
+  const float left = view.show_panel ? std::min(kPanelWidth + 2.0f * kMargin, 0.5f * w) : 0.0f;
+  const float bottom = std::min(kTransportHeight + 2.0f * kMargin, 0.4f * h);
+  ScreenRegion region;
+  region.lo = {2.0f * left / w - 1.0f, 2.0f * bottom / h - 1.0f};
+  region.hi = {1.0f, 1.0f};
+  return region;
+}
+
+void draw_ui(AppState& state, const Timeline& timeline, const std::vector<Label>& labels,
+             const CameraView& view) {
+  handle_shortcuts(state, timeline);
+  if (state.view.show_labels) draw_labels(labels, view);
+  if (state.view.show_panel) scene_panel(state);
+  transport_bar(state, timeline);
+}
+
+}  // namespace kosei

@@ -1,0 +1,101 @@
+#include "app/viewer_app.h"
+
+// render/gl.h provides the GL prototypes; GLFW must not include its own GL header.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <iostream>
+
+#include "app/playback.h"
+#include "app/ui.h"
+#include "app/viewer_frame.h"
+#include "render/image_png.h"
+#include "render/offscreen.h"
+
+namespace kosei {
+
+namespace {
+
+int fail(const std::string& message) {
+  std::cerr << message << "\n";
+  return 1;
+}
+
+void report_glfw_error(int code, const char* description) {
+  std::cerr << "kosei: GLFW error " << code << ": " << description << "\n";
+}
+
+// Owns GLFW initialisation and the window for the lifetime of the viewer.
+struct GlfwWindow {
+  GLFWwindow* window = nullptr;
+  bool initialised = false;
+  ~GlfwWindow() {
+    if (window != nullptr) glfwDestroyWindow(window);
+    if (initialised) glfwTerminate();
+  }
+};
+
+Status open_window(GlfwWindow& w, int width, int height) {
+  glfwSetErrorCallback(report_glfw_error);
+  if (glfwInit() != GLFW_TRUE) return Error{"", 0, "kosei: cannot initialise GLFW (no display?)"};
+  w.initialised = true;
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_SAMPLES, 4);
+  w.window = glfwCreateWindow(width, height, "kosei", nullptr, nullptr);
+  if (w.window == nullptr)
+    return Error{"", 0, "kosei: cannot open a window with an OpenGL 3.3 core context"};
+  glfwMakeContextCurrent(w.window);
+  glfwSwapInterval(1);
+  return Ok{};
+}
+
+Status write_screenshot(const std::string& path, int width, int height) {
+  const std::vector<std::uint8_t> pixels = read_pixels_rgba(0, width, height);
+  return write_png(path, width, height, pixels);
+}
+
+}  // namespace
+
+int run_viewer(const Options& options, AppState& state) {
+  GlfwWindow w;
+  if (Status s = open_window(w, options.width, options.height); !s) return fail(s.error().what());
+  ViewerResources resources;
+  if (Status s = resources.scene.init(); !s) return fail("kosei: " + s.error().what());
+  UiContext ui;
+  if (Status s = ui.init(w.window); !s) return fail(s.error().what());
+  for (const std::string& e : state.errors) std::cerr << "kosei: error: " << e << "\n";
+
+  using Clock = std::chrono::steady_clock;
+  auto last = Clock::now();
+  for (int frame = 0; !glfwWindowShouldClose(w.window); ++frame) {
+    glfwPollEvents();
+    const auto now = Clock::now();
+    const double seconds = std::chrono::duration<double>(now - last).count();
+    last = now;
+    advance_playback(state.playback, make_timeline(state.performers), std::min(seconds, 0.1));
+
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(w.window, &width, &height);
+    if (width <= 0 || height <= 0) continue;  // minimised
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    ui.begin_window_frame();
+    render_viewer_frame(state, resources, width, height, ui.view_input());
+    ui.end_frame();
+    state.stats.frame_ms = 0.9 * state.stats.frame_ms +
+                           0.1 * std::chrono::duration<double, std::milli>(Clock::now() - now).count();
+    ++state.stats.rendered;
+    const bool last_frame = options.frames > 0 && frame + 1 >= options.frames;
+    if (last_frame && !options.screenshot.empty()) {
+      if (Status s = write_screenshot(options.screenshot, width, height); !s)
+        return fail("kosei: " + s.error().what());
+    }
+    glfwSwapBuffers(w.window);
+    if (last_frame) break;
+  }
+  return 0;
+}
+
+}  // namespace kosei

@@ -1,0 +1,16 @@
+// The interactive viewer: a GLFW window with a GL 3.3 core context, Dear ImGui on its GLFW and
+// OpenGL3 backends, and the render loop with real-time playback.
+#pragma once
+
+#include "app/app_state.h"
+#include "app/options.h"
+
+namespace kosei {
+
+// Opens the window and runs until it is closed (or for options.frames frames when > 0, then
+// writes options.screenshot when set). `state` must already hold the loaded scene. Returns the
+// process exit code: 0 on success, 1 when the window, GL or the screenshot fails (reported on
+// stderr). Load errors are shown in the UI and do not change the exit code.
+int run_viewer(const Options& options, AppState& state);
+
+}  // namespace kosei

@@ -1,0 +1,39 @@
+#include "app/viewer_frame.h"
+
+#include <algorithm>
+
+#include "app/performers.h"
+#include "app/playback.h"
+#include "app/scene_layout.h"
+#include "app/ui_panels.h"
+
+namespace kosei {
+
+void apply_requests(AppState& state, int width, int height) {
+  Requests& r = state.requests;
+  if (r.remirror) {
+    for (Performer& p : state.performers) apply_mirroring(p);
+    r.relayout = true;
+  }
+  if (r.relayout) layout_performers(state);
+  if (r.frame_camera) {
+    const float aspect = static_cast<float>(width) / static_cast<float>(std::max(height, 1));
+    frame_all(state, aspect, free_view_region(state.view, width, height));
+  }
+  r = Requests{false, false, false};
+}
+
+void render_viewer_frame(AppState& state, ViewerResources& resources, int width, int height,
+                         const ViewInput& input) {
+  apply_requests(state, width, height);
+  follow_performers(state);
+  apply_view_input(state.camera, input, static_cast<float>(height));
+  const CameraView view = camera_view(state.camera, width, height);
+  const Timeline timeline = make_timeline(state.performers);
+  build_scene_frame(state, resources.scratch, resources.frame);
+  draw_ui(state, timeline, resources.frame.labels, view);
+  glViewport(0, 0, width, height);
+  resources.scene.draw(resources.frame, state, view);
+}
+
+}  // namespace kosei

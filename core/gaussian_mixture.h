@@ -1,0 +1,111 @@
+// A curve as a sum of Gaussian bumps, fitted by EM (NOTES "Analysis" 4, the corrected eq. 5).
+//
+// Model, for t = 0 .. L-1 in samples (on a DTW path: path indices):
+//
+//     x(t) ≈ b + sum_k A_k exp(-(t - c_k)^2 / (2 sigma_k^2))
+//
+// i.e. the paper's w_i exp(-s_i^2 (t - c_i)^2) with w = A and s^2 = 1 / (2 sigma^2), plus an
+// optional constant floor b. EM fits densities, so the curve, with negative values clamped to 0,
+// is treated as sample weights over t: the normalised curve x(t) / W, W = sum_t x(t), is modelled
+// as the mixture density p(t) = pi_b / L + sum_k pi_k N(t; c_k, sigma_k), where the uniform
+// "background" component absorbs the noise floor and isolated outliers so that no Gaussian has to.
+// Amplitudes follow from the mixing weights: A_k = W pi_k / (sigma_k sqrt(2 pi)), b = W pi_b / L.
+//
+// The fit is deterministic (bit-identical for identical input and options). Components near the
+// ends of the curve are fitted as if the curve continued (no truncation correction), so a bump cut
+// by an end is estimated slightly narrower and shifted inwards.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "core/result.h"
+
+namespace kosei {
+
+// One Gaussian of a fitted mixture; t and sigma in samples.
+struct GaussianComponent {
+  double centre = 0.0;     // c
+  double sigma = 1.0;      // > 0
+  double weight = 0.0;     // mixing weight pi (all weights and the background sum to 1)
+  double amplitude = 0.0;  // A: peak height in curve units
+};
+
+// Parameters of fit_gaussian_mixture().
+struct MixtureOptions {
+  // Number of Gaussians K; 0 chooses it automatically (see fit_gaussian_mixture()).
+  int components = 0;
+  // Largest K the automatic choice tries; 0 = number of persistent peaks of the smoothed curve
+  // plus 3, at most L / (4 sigma_min) and 100.
+  int max_components = 0;
+  // Bounds on every sigma, in samples, so that one wide component cannot swallow narrow ones.
+  // sigma_max = 0 means L / (2K). Requires 0 < sigma_min, and sigma_min <= sigma_max when given.
+  double sigma_min = 2.0;
+  double sigma_max = 0.0;
+  // Add the uniform background component (floor b).
+  bool background = true;
+  // EM stops when the log-likelihood changes by less than tolerance * |log-likelihood| between
+  // two iterations, or when no centre or sigma moves by more than 1e-9 samples and no weight by
+  // more than 1e-12; otherwise after max_iterations (converged = false).
+  double tolerance = 1e-10;
+  int max_iterations = 10000;
+  // Gaussian smoothing (sigma in samples) of the curve before its peaks are located.
+  double init_smoothing = 2.0;
+  // n of the BIC; 0 = L (the curve read as a histogram of L samples).
+  double sample_size = 0.0;
+  // The automatic choice stops after this many K in a row without a better BIC.
+  int patience = 3;
+};
+
+// One K tried by the automatic choice.
+struct MixtureCandidate {
+  int components = 0;
+  double log_likelihood = 0.0;
+  double bic = 0.0;
+  int iterations = 0;
+  bool converged = false;
+};
+
+// A fitted mixture.
+struct GaussianMixture {
+  std::vector<GaussianComponent> components;  // sorted by centre
+  double background_weight = 0.0;             // pi_b (0 without background)
+  double background_level = 0.0;              // b, curve units
+  int length = 0;                             // L
+  double mass = 0.0;                          // W = sum of the clamped curve
+  // n * sum_t (x(t) / W) log p(t), with n the BIC sample size; 0 for a zero curve.
+  double log_likelihood = 0.0;
+  double bic = 0.0;  // -2 log_likelihood + (3K - 1 + background) log n
+  int iterations = 0;
+  bool converged = true;
+  std::vector<MixtureCandidate> candidates;  // automatic choice: every K tried, in order
+};
+
+// Fits the mixture to `curve` (L >= 1 finite values; negative values count as 0).
+//
+// Initialisation: the curve is smoothed (init_smoothing) and its local maxima ranked by
+// persistence (height above the saddle where they merge with a higher peak); K components start
+// at the K most persistent peaks (further ones, if K exceeds the peaks, at the midpoints of the
+// widest gaps), with sigma from the half-height width and weights from the peak heights.
+// EM then runs to convergence with sigma clamped to [sigma_min, sigma_max] in every M step.
+// Automatic K: K = 1, 2, ... are fitted in turn and the one with the lowest BIC is kept (ties:
+// the smaller K); the search stops after `patience` K without improvement or at max_components.
+// A zero curve gives no components. Errors: empty or non-finite curve, invalid options.
+Result<GaussianMixture> fit_gaussian_mixture(std::span<const double> curve,
+                                             const MixtureOptions& options = {});
+
+// A exp(-(t - c)^2 / (2 sigma^2)).
+double component_value(const GaussianComponent& component, double t);
+
+// component_value() at t = 0 .. length-1.
+std::vector<double> evaluate_component(const GaussianComponent& component, int length);
+
+// The model curve b + sum_k A_k exp(...) at t = 0 .. mixture.length-1.
+std::vector<double> evaluate_mixture(const GaussianMixture& mixture);
+
+// Gaussian smoothing of `x` with standard deviation `sigma` samples: a normalised kernel of
+// radius ceil(4 sigma), samples beyond the ends replaced by the end samples (edge-clamped).
+// sigma <= 0 returns a copy. Same length as x.
+std::vector<double> smooth_gaussian(std::span<const double> x, double sigma);
+
+}  // namespace kosei

@@ -1,0 +1,34 @@
+#include "core/motion_io.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "core/bvh.h"
+#include "core/file_io.h"
+
+namespace kosei {
+
+std::string file_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+Result<Motion> load_motion(const std::string& path) {
+  const std::string ext = file_extension(path);
+  if (ext == ".bvh") return load_bvh(path);
+  return Error{path, 0, "unsupported file type '" + ext + "' (expected .bvh)"};
+}
+
+Status save_motion(const Motion& motion, const std::string& path,
+                   const std::vector<std::string>& inputs) {
+  for (const std::string& in : inputs)
+    if (same_file(in, path)) return Error{path, 0, "refusing to overwrite an input file"};
+  const std::string ext = file_extension(path);
+  if (ext == ".bvh") return save_bvh(motion, path);
+  return Error{path, 0, "unsupported output type '" + ext + "' (expected .bvh)"};
+}
+
+}  // namespace kosei

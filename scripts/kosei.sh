@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# One entry point for a fresh Debian machine:
+#   scripts/kosei.sh run    install missing Debian packages, build, open the viewer on the demo
+#   scripts/kosei.sh test   install missing Debian packages, build, run the whole test suite
+# Extra arguments after `run` are passed to the viewer (e.g. two BVH files).
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${KOSEI_BUILD_DIR:-$here/build}"
+jobs="${KOSEI_JOBS:-$(nproc)}"
+
+packages=(
+  cmake ninja-build g++ pkg-config
+  libeigen3-dev nlohmann-json3-dev libglm-dev libtinygltf-dev libstb-dev
+  libglfw3-dev libimgui-dev libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0
+  libgtest-dev libbenchmark-dev
+)
+
+install_packages() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "kosei: installing Debian packages: ${missing[*]}"
+  local sudo=()
+  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+  "${sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+configure_and_build() {
+  cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@"
+  cmake --build "$build" -j "$jobs"
+}
+
+cmd="${1:-}"
+shift || true
+case "$cmd" in
+  run)
+    install_packages
+    configure_and_build
+    exec "$build/app/kosei" "$@"
+    ;;
+  test)
+    install_packages
+    configure_and_build
+    ctest --test-dir "$build" --output-on-failure -j "$jobs"
+    ;;
+  *)
+    echo "usage: scripts/kosei.sh run [FILES...] | test" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,36 @@
+# Viewer tests: the headless viewer as a ctest (like ozz-animation's samples), checked by
+# png_check; bad input must fail with a message. GL tests run without leak detection: Mesa
+# leaks on exit under AddressSanitizer.
+pkg_check_modules(STB_IMAGE REQUIRED IMPORTED_TARGET stb)
+add_executable(png_check png_check.cpp)
+target_link_libraries(png_check PRIVATE PkgConfig::STB_IMAGE)
+kosei_warnings(png_check)
+
+set(KOSEI_VIEWER_TEST_DIR ${CMAKE_CURRENT_BINARY_DIR}/output)
+set(KOSEI_GL_TEST_ENV "ASAN_OPTIONS=detect_leaks=0")
+
+add_test(NAME viewer_headless_screenshot
+         COMMAND ${CMAKE_COMMAND} -DKOSEI=$<TARGET_FILE:kosei> -DPNG_CHECK=$<TARGET_FILE:png_check>
+                 -DOUT_DIR=${KOSEI_VIEWER_TEST_DIR}/headless
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_test.cmake)
+set_tests_properties(viewer_headless_screenshot PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "${KOSEI_GL_TEST_ENV}")
+
+foreach(case missing malformed option)
+  add_test(NAME viewer_bad_input_${case}
+           COMMAND ${CMAKE_COMMAND} -DKOSEI=$<TARGET_FILE:kosei> -DOUT_DIR=${KOSEI_VIEWER_TEST_DIR}/bad
+                   -DCASE=${case} -P ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.cmake)
+  set_tests_properties(viewer_bad_input_${case} PROPERTIES TIMEOUT 120
+                       ENVIRONMENT "${KOSEI_GL_TEST_ENV}")
+endforeach()
+
+# The windowed path (GLFW backend, default framebuffer) where an X server can be started.
+find_program(KOSEI_XVFB_RUN xvfb-run)
+if(KOSEI_XVFB_RUN)
+  add_test(NAME viewer_window_screenshot
+           COMMAND ${CMAKE_COMMAND} -DKOSEI=$<TARGET_FILE:kosei> -DPNG_CHECK=$<TARGET_FILE:png_check>
+                   -DOUT_DIR=${KOSEI_VIEWER_TEST_DIR}/window -DWINDOWED=${KOSEI_XVFB_RUN}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_test.cmake)
+  set_tests_properties(viewer_window_screenshot PROPERTIES TIMEOUT 300
+                       ENVIRONMENT "${KOSEI_GL_TEST_ENV}")
+endif()

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "app/playback.h"
+#include "render/skeleton_renderer.h"
 
 namespace kosei {
 
@@ -17,19 +18,29 @@ glm::vec3 to_display(const Performer& performer, const Vec3& p) {
   return to_display(p, performer.unit.metres_per_unit, performer.offset);
 }
 
+namespace {
+
+// Adds the drawn bones of `performer` at `frame` (so a placement joint such as Bandai's
+// joint_Root at the origin, which is not drawn, does not count).
+void add_pose(Box& box, const Performer& performer, int frame, const glm::vec3& offset,
+              std::vector<Transform>& scratch) {
+  world_transforms(performer.motion, frame, scratch);
+  const SkeletonPose pose = make_skeleton_pose(performer.motion.skeleton, scratch,
+                                               performer.unit.metres_per_unit, offset, {});
+  for (const BoneSegment& bone : pose.bones) {
+    box.add(bone.from);
+    box.add(bone.to);
+  }
+}
+
+}  // namespace
+
 Box performer_sweep(const Performer& performer) {
-  const double scale = performer.unit.metres_per_unit;
-  const glm::vec3 unplaced(0.0f);
   Box box;
   const Motion& m = performer.motion;
   const int step = std::max(1, m.frame_count / 240);
-  std::vector<Vec3> positions;
-  for (int f = 0; f < m.frame_count; f += step) {
-    positions = end_site_positions(m, f);
-    for (const Vec3& p : positions) box.add(to_display(p, scale, unplaced));
-    positions = world_positions(m, f);
-    for (const Vec3& p : positions) box.add(to_display(p, scale, unplaced));
-  }
+  std::vector<Transform> scratch;
+  for (int f = 0; f < m.frame_count; f += step) add_pose(box, performer, f, glm::vec3(0.0f), scratch);
   return box;
 }
 
@@ -85,10 +96,10 @@ namespace kosei {
 
 Box current_box(const AppState& state) {
   Box box;
+  std::vector<Transform> scratch;
   for (const Performer& p : state.performers) {
     if (!p.visible || p.motion.frame_count < 1) continue;
-    const int frame = frame_at(p.motion, state.playback.time);
-    for (const Vec3& q : end_site_positions(p.motion, frame)) box.add(to_display(p, q));
+    add_pose(box, p, frame_at(p.motion, state.playback.time), p.offset, scratch);
   }
   return box;
 }

@@ -2,9 +2,9 @@
 //
 // Decisions on malformed or unusual input (each is an error "NAME:LINE: message" unless noted):
 // * Keywords (HIERARCHY, ROOT, JOINT, End Site, OFFSET, CHANNELS, MOTION, Frames:, Frame Time:)
-//   and channel names are matched case-insensitively. Tokens quoted in messages show bytes outside
-//   printable ASCII as \\xNN. A UTF-8 byte order mark, CRLF, lone CR,
+//   and channel names are matched case-insensitively. A UTF-8 byte order mark, CRLF, lone CR,
 //   tabs and numbers in scientific notation (and with a leading '+') are accepted.
+// * Tokens quoted in messages show bytes outside printable ASCII as \xNN.
 // * A joint name is the rest of its line up to '{' (names may contain spaces and colons).
 // * OFFSET needs exactly 3 numbers on its line; CHANNELS a count from 0 to 6 followed by exactly
 //   that many distinct channel names on its line. Unknown channel names are errors. Every joint
@@ -40,6 +40,11 @@ bool is_blank(char c) {
 }
 bool is_brace(char c) {
   return c == '{' || c == '}';
+}
+
+// Line numbers saturate instead of overflowing on absurdly long inputs.
+int next_line(int line) {
+  return line < std::numeric_limits<int>::max() ? line + 1 : line;
 }
 
 bool iequals(std::string_view a, std::string_view b) {
@@ -145,7 +150,7 @@ class Lexer {
   void consume_line_end() {
     if (text_[pos_] == '\r' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '\n') ++pos_;
     ++pos_;
-    ++line_;
+    line_ = next_line(line_);
   }
   void skip_space() {
     while (pos_ < text_.size() && is_space(text_[pos_])) {
@@ -372,7 +377,7 @@ class FrameParser {
       int count = 0;
       if (Status s = parse_line(frames, count); !s) return s;
       if (count > 0) ++frames;
-      ++line_;
+      line_ = next_line(line_);
     }
     if (frames < out_.frame_count)
       return Error{name_, frames_line_,

@@ -47,7 +47,7 @@ RowRange band_row(int n, int m, int band, int i, int prev_hi) {
   RowRange r;
   r.lo = std::min(below, static_cast<int>(std::ceil(centre - half_width)));
   r.hi = std::max(above, static_cast<int>(std::floor(centre + half_width)));
-  r.lo = std::max(0, r.lo + 0 * prev_hi);  // stay connected to the previous row
+  r.lo = std::max(0, std::min(r.lo, prev_hi + 1));  // stay connected to the previous row
   r.hi = std::min(m - 1, r.hi);
   return r;
 }

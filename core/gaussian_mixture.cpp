@@ -12,10 +12,9 @@ namespace {
 constexpr double kInvSqrt2Pi = 0.39894228040143267794;
 constexpr double kTiny = 1e-300;
 
-// The curve as weighted samples: positions with positive weight and their normalised weights.
+// The curve as weighted samples at t = 0 .. L-1 (weights of negative values are 0).
 struct Samples {
-  std::vector<double> t;
-  std::vector<double> w;  // sum to 1
+  std::vector<double> w;  // normalised weights, sum to 1
   int length = 0;
   double mass = 0.0;         // W
   double sample_size = 0.0;  // n of the BIC
@@ -36,11 +35,22 @@ struct Bounds {
   double sigma_max = 1.0;
 };
 
+// A sample whose densities all underflow, given entirely to the component nearest in the log
+// domain (the limit of its responsibilities).
+struct Orphan {
+  int t = 0;
+  int component = 0;
+  double weight = 0.0;  // w_t times the responsibility
+};
+
 // Scratch arrays reused by every EM iteration.
 struct Workspace {
-  std::vector<double> density;     // K x S, component k at sample s: pi_k N(t_s; c_k, sigma_k)
-  std::vector<double> scale;       // S: w_s / p(t_s)
-  std::vector<double> background;  // S: background responsibility times w_s
+  std::vector<double> density;  // K x L: pi_k N(t; c_k, sigma_k), valid inside ranges[k] only
+  std::vector<std::pair<int, int>> ranges;  // [first, last) where component k's density is > 0
+  std::vector<double> sum;                  // L: p(t)
+  std::vector<double> scale;                // L: w_t / p(t)
+  std::vector<Orphan> orphans;
+  double background = 0.0;  // sum_t w_t times the background responsibility
 };
 
 struct Peak {
@@ -163,58 +173,91 @@ Params initial_params(const std::vector<double>& xs, const std::vector<Peak>& pe
   return p;
 }
 
-// Responsibilities at sample s in the log domain, for when every density underflows.
-double log_domain_sample(const Samples& d, const Params& p, int s, Workspace& ws) {
-  const int k_count = p.size();
-  const std::size_t n = d.t.size();
-  double top = -std::numeric_limits<double>::infinity();
-  std::vector<double> logs(static_cast<std::size_t>(k_count) + 1);
-  for (int k = 0; k < k_count; ++k) {
-    const double z = (d.t[s] - p.centre[k]) / p.sigma[k];
-    logs[k] = std::log(std::max(p.weight[k], kTiny) * kInvSqrt2Pi / p.sigma[k]) - 0.5 * z * z;
-    top = std::max(top, logs[k]);
+// out[t] = scale * exp(-(t - c)^2 / (2 sigma^2)) for t in [0, length), without an exp per sample:
+// outwards from the centre, g(t + 1) = g(t) r(t) and r(t + 1) = r(t) q with q = exp(-1/sigma^2),
+// re-anchored with a direct exp every 64 samples (relative error below 1e-12). Returns the range
+// [first, last) outside which the values underflow to 0 (out is not written there).
+std::pair<int, int> gaussian_samples(double c, double sigma, double scale, int length,
+                                     double* out) {
+  const double a = 0.5 / (sigma * sigma);
+  const double q = std::exp(-2.0 * a);
+  const int mid = std::clamp(static_cast<int>(std::lround(c)), 0, length - 1);
+  std::pair<int, int> range{mid, mid};
+  for (const int dir : {1, -1}) {
+    int t = dir > 0 ? mid : mid - 1;
+    while (t >= 0 && t < length) {
+      const double z = t - c;
+      double g = scale * std::exp(-a * z * z);
+      double r = std::exp(-a * (2.0 * z * dir + 1.0));
+      for (int step = 0; step < 64 && t >= 0 && t < length; ++step, t += dir) {
+        out[t] = g;
+        g *= r;
+        r *= q;
+      }
+      if (g == 0.0) break;  // further out everything underflows
+    }
+    (dir > 0 ? range.second : range.first) = dir > 0 ? std::min(t, length) : std::max(t + 1, 0);
   }
-  logs[k_count] = p.has_background ? std::log(std::max(p.background, kTiny) / d.length)
-                                   : -std::numeric_limits<double>::infinity();
-  top = std::max(top, logs[k_count]);
-  double sum = 0.0;
-  for (double& l : logs) sum += (l = std::exp(l - top));
-  for (int k = 0; k < k_count; ++k) ws.density[k * n + s] = logs[k] / sum;
-  ws.scale[s] = d.w[s];
-  ws.background[s] = d.w[s] * logs[k_count] / sum;
+  return range;
+}
+
+// log(pi_k N(t; c_k, sigma_k)) and log(background), for samples where every density underflows.
+double log_density(const Params& p, int k, double t) {
+  const double z = (t - p.centre[k]) / p.sigma[k];
+  return std::log(std::max(p.weight[k], kTiny) * kInvSqrt2Pi / p.sigma[k]) - 0.5 * z * z;
+}
+
+// log p(t) in the log domain; gives the sample to the most likely component (or the background).
+double orphan_sample(const Samples& d, const Params& p, int t, Workspace& ws) {
+  double top = p.has_background ? std::log(std::max(p.background, kTiny) / d.length)
+                                : -std::numeric_limits<double>::infinity();
+  int best = -1;
+  for (int k = 0; k < p.size(); ++k) {
+    const double l = log_density(p, k, t);
+    if (l > top) top = l, best = k;
+  }
+  double sum =
+      p.has_background ? std::exp(std::log(std::max(p.background, kTiny) / d.length) - top) : 0.0;
+  for (int k = 0; k < p.size(); ++k) sum += std::exp(log_density(p, k, t) - top);
+  if (best < 0)
+    ws.background += d.w[t];
+  else
+    ws.orphans.push_back({t, best, d.w[t]});
+  ws.scale[t] = 0.0;
   return top + std::log(sum);
 }
 
-// E step for `p`: fills the workspace and returns sum_s w_s log p(t_s).
+// E step for `p`: fills the workspace and returns sum_t w_t log p(t).
 double expectation(const Samples& d, const Params& p, Workspace& ws) {
   const int k_count = p.size();
-  const std::size_t n = d.t.size();
+  const int n = d.length;
   ws.density.resize(static_cast<std::size_t>(k_count) * n);
+  ws.ranges.resize(k_count);
+  ws.orphans.clear();
+  ws.background = 0.0;
+  const double bg = p.has_background ? p.background / n : 0.0;
+  ws.sum.assign(n, bg);
   ws.scale.resize(n);
-  ws.background.resize(n);
   for (int k = 0; k < k_count; ++k) {
-    const double coef = p.weight[k] * kInvSqrt2Pi / p.sigma[k];
-    const double inv = 0.5 / (p.sigma[k] * p.sigma[k]);
-    const double c = p.centre[k];
-    double* out = ws.density.data() + k * n;
-    for (std::size_t s = 0; s < n; ++s) {
-      const double dt = d.t[s] - c;
-      out[s] = coef * std::exp(-dt * dt * inv);
-    }
+    double* dens = ws.density.data() + static_cast<std::size_t>(k) * n;
+    ws.ranges[k] =
+        gaussian_samples(p.centre[k], p.sigma[k], p.weight[k] * kInvSqrt2Pi / p.sigma[k], n, dens);
+    for (int t = ws.ranges[k].first; t < ws.ranges[k].second; ++t) ws.sum[t] += dens[t];
   }
-  const double bg = p.has_background ? p.background / d.length : 0.0;
   double ll = 0.0;
-  for (std::size_t s = 0; s < n; ++s) {
-    double sum = bg;
-    for (int k = 0; k < k_count; ++k) sum += ws.density[k * n + s];
-    if (sum > kTiny) {
-      ws.scale[s] = d.w[s] / sum;
-      ws.background[s] = bg * ws.scale[s];
-      ll += d.w[s] * std::log(sum);
+  double background = 0.0;
+  for (int t = 0; t < n; ++t) {
+    if (d.w[t] == 0.0) {
+      ws.scale[t] = 0.0;
+    } else if (ws.sum[t] > kTiny) {
+      ws.scale[t] = d.w[t] / ws.sum[t];
+      background += ws.scale[t];
+      ll += d.w[t] * std::log(ws.sum[t]);
     } else {
-      ll += d.w[s] * log_domain_sample(d, p, static_cast<int>(s), ws);
+      ll += d.w[t] * orphan_sample(d, p, t, ws);
     }
   }
+  ws.background += bg * background;
   return ll;
 }
 
@@ -222,18 +265,25 @@ double expectation(const Samples& d, const Params& p, Workspace& ws) {
 void maximisation(const Samples& d, const Params& p, const Workspace& ws, const Bounds& bounds,
                   Params& next) {
   const int k_count = p.size();
-  const std::size_t n = d.t.size();
+  const int n = d.length;
   next = p;
   for (int k = 0; k < k_count; ++k) {
-    const double* dens = ws.density.data() + k * n;
+    const double* dens = ws.density.data() + static_cast<std::size_t>(k) * n;
     const double c = p.centre[k];
     double s0 = 0.0, s1 = 0.0, s2 = 0.0;
-    for (std::size_t s = 0; s < n; ++s) {
-      const double r = dens[s] * ws.scale[s];
-      const double dt = d.t[s] - c;
+    for (int t = ws.ranges[k].first; t < ws.ranges[k].second; ++t) {
+      const double r = dens[t] * ws.scale[t];
+      const double dt = t - c;
       s0 += r;
       s1 += r * dt;
       s2 += r * dt * dt;
+    }
+    for (const Orphan& o : ws.orphans) {
+      if (o.component != k) continue;
+      const double dt = o.t - c;
+      s0 += o.weight;
+      s1 += o.weight * dt;
+      s2 += o.weight * dt * dt;
     }
     next.weight[k] = s0;
     if (s0 <= kTiny) continue;  // a dead component keeps its place and width
@@ -242,11 +292,7 @@ void maximisation(const Samples& d, const Params& p, const Workspace& ws, const 
     const double var = std::max(0.0, s2 / s0 - shift * shift);
     next.sigma[k] = std::clamp(std::sqrt(var), bounds.sigma_min, bounds.sigma_max);
   }
-  if (p.has_background) {
-    double s0 = 0.0;
-    for (std::size_t s = 0; s < n; ++s) s0 += ws.background[s];
-    next.background = s0;
-  }
+  if (p.has_background) next.background = ws.background;
 }
 
 bool parameters_settled(const Params& a, const Params& b) {
@@ -352,11 +398,8 @@ Samples weighted_samples(std::span<const double> curve, const MixtureOptions& o)
   d.length = static_cast<int>(curve.size());
   d.sample_size = o.sample_size > 0.0 ? o.sample_size : d.length;
   for (double v : curve) d.mass += std::max(v, 0.0);
-  for (int t = 0; t < d.length; ++t) {
-    if (curve[t] <= 0.0) continue;
-    d.t.push_back(t);
-    d.w.push_back(curve[t] / d.mass);
-  }
+  d.w.resize(curve.size());
+  for (int t = 0; t < d.length; ++t) d.w[t] = d.mass > 0.0 ? std::max(curve[t], 0.0) / d.mass : 0.0;
   return d;
 }
 

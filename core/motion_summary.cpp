@@ -1,5 +1,7 @@
 #include "core/motion_summary.h"
 
+#include "core/motion_height.h"
+
 namespace kosei {
 
 nlohmann::ordered_json motion_summary(const Motion& motion, const BodyMap& map,
@@ -16,7 +18,8 @@ nlohmann::ordered_json motion_summary(const Motion& motion, const BodyMap& map,
   j["joints"] = s.joint_count();
   j["channels"] = channels;
   j["root"] = s.names.empty() ? std::string() : s.names[0];
-  j["height"] = skeleton_height(s, map);
+  j["height"] = motion_height(motion, map);
+  j["chain_height"] = skeleton_height(s, map);
   j["animated_joint_translations"] = !motion.translations.empty();
   nlohmann::ordered_json parts;
   for (int p = 0; p < kBodyPartCount; ++p) {

@@ -9,7 +9,8 @@
 
 namespace kosei {
 
-// Keys: file, frames, fps, frame_time_s, duration_s, joints, channels, root, height,
+// Keys: file, frames, fps, frame_time_s, duration_s, joints, channels, root, height (standing
+// height from motion_height()), chain_height (bone-length path, skeleton_height()),
 // animated_joint_translations, body_map {waist, chest, head, left_hand, right_hand, left_foot,
 // right_foot: joint name or null}, body_map_method.
 nlohmann::ordered_json motion_summary(const Motion& motion, const BodyMap& map,

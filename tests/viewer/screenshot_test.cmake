@@ -1,10 +1,11 @@
 # ctest driver: the headless viewer renders the demo pair and the screenshots are checked.
 #   cmake -DKOSEI=<kosei> -DPNG_CHECK=<png_check> -DOUT_DIR=<dir> [-DWINDOWED=<xvfb-run>]
 #         -P screenshot_test.cmake
-# Renders 60 and 120 frames at 640x360 and asserts with png_check: the requested size, a
+# Renders 60 and 90 frames at 1280x720 and asserts with png_check: the requested size, a
 # non-blank image (many colours), both performers' colours in the 3D view, and that the two
-# screenshots differ there (the skeletons moved). With WINDOWED, the same through a real GLFW
-# window under xvfb-run.
+# screenshots differ there (the skeletons moved). The colour threshold (1200 pixels) is well
+# above what a performer's name label alone contributes (about 450) and below what a skeleton
+# covers (2000 to 5000). With WINDOWED, the same through a real GLFW window under xvfb-run.
 cmake_minimum_required(VERSION 3.20)
 foreach(var KOSEI PNG_CHECK OUT_DIR)
   if(NOT ${var})
@@ -13,9 +14,9 @@ foreach(var KOSEI PNG_CHECK OUT_DIR)
 endforeach()
 file(MAKE_DIRECTORY "${OUT_DIR}")
 
-set(size 640x360)
+set(size 1280x720)
 # The 3D view without the scene panel (left) and the transport bar (bottom).
-set(view_region 360,0,280,270)
+set(view_region 354,0,926,630)
 
 function(render frames out)
   if(WINDOWED)
@@ -37,14 +38,14 @@ function(render frames out)
 endfunction()
 
 render(60 "${OUT_DIR}/frame60.png")
-render(120 "${OUT_DIR}/frame120.png")
+render(90 "${OUT_DIR}/frame90.png")
 
 execute_process(
-  COMMAND "${PNG_CHECK}" "${OUT_DIR}/frame120.png" --size ${size} --min-colours 2000
+  COMMAND "${PNG_CHECK}" "${OUT_DIR}/frame90.png" --size ${size} --min-colours 2000
           --region ${view_region}
-          --colour f59e47:400 --colour 4dc2e0:400
-          --differs "${OUT_DIR}/frame60.png:300"
+          --colour f59e47:1200 --colour 4dc2e0:1200
+          --differs "${OUT_DIR}/frame60.png:1000"
   RESULT_VARIABLE code)
 if(NOT code EQUAL 0)
-  message(FATAL_ERROR "png_check failed on ${OUT_DIR}/frame120.png")
+  message(FATAL_ERROR "png_check failed on ${OUT_DIR}/frame90.png")
 endif()

@@ -13,18 +13,18 @@
 namespace kosei {
 
 struct Performer {
-  std::string name;    // shown in the UI and above the performer's head
-  std::string source;  // the file it came from, or "built-in demo"
-  Motion original;     // as loaded
-  Motion motion;       // what is shown: `original`, or its mirror image when `mirrored`
+  std::string name;             // shown in the UI and above the performer's head
+  std::string source;           // the file it came from, or "built-in demo"
+  Motion original;              // as loaded
+  Motion motion;                // what is shown: `original`, or its mirror image when `mirrored`
   bool mirrored = false;        // requested by the user
   bool shown_mirrored = false;  // what `motion` currently holds
-  double height = 0.0;      // standing height in file units (core's skeleton_height)
-  double stature = 0.0;     // vertical extent of the first frame, file units (shown in the UI)
-  LengthUnit unit{"m", 1.0};  // the file's unit, guessed from the height; display is metres
-  glm::vec3 colour{1.0f};   // sRGB
+  double height = 0.0;          // standing height in file units (core's skeleton_height)
+  double stature = 0.0;         // vertical extent of the first frame, file units (shown in the UI)
+  LengthUnit unit{"m", 1.0};    // the file's unit, guessed from the height; display is metres
+  glm::vec3 colour{1.0f};       // sRGB
   bool visible = true;
-  glm::vec3 offset{0.0f};     // display-space translation that places the performer in its lane
+  glm::vec3 offset{0.0f};         // display-space translation that places the performer in its lane
   std::vector<int> trail_joints;  // joints whose recent path is drawn (hands, feet)
   int head_joint = -1;            // drawn as a sphere (-1 when the body map has no head)
 };
@@ -43,16 +43,16 @@ struct ViewOptions {
   bool show_shadows = true;
   bool show_trails = true;
   bool show_labels = true;
-  bool follow = false;       // the camera target moves with the performers (long walks)
+  bool follow = false;  // the camera target moves with the performers (long walks)
   float trail_seconds = 0.8f;
   float bone_thickness = 1.0f;  // multiplier on the default bone radius
 };
 
 // Things the UI asks for that the app carries out after the UI pass.
 struct Requests {
-  bool frame_camera = true;   // fit the camera to all performers (set at start)
-  bool relayout = true;       // recompute lanes (after toggling side-by-side or a unit)
-  bool remirror = false;      // recompute shown motions after a mirror checkbox changed
+  bool frame_camera = true;  // fit the camera to all performers (set at start)
+  bool relayout = true;      // recompute lanes (after toggling side-by-side or a unit)
+  bool remirror = false;     // recompute shown motions after a mirror checkbox changed
 };
 
 struct FrameStats {

@@ -10,7 +10,9 @@ constexpr LengthUnit kUnits[] = {{"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"in",
 
 }  // namespace
 
-std::span<const LengthUnit> length_units() { return kUnits; }
+std::span<const LengthUnit> length_units() {
+  return kUnits;
+}
 
 LengthUnit guess_length_unit(double height) {
   if (!(height > 0.0) || !std::isfinite(height)) return kUnits[0];

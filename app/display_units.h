@@ -9,7 +9,7 @@ namespace kosei {
 
 // A unit a file may be written in.
 struct LengthUnit {
-  const char* name;       // "m", "cm", "mm", "in"
+  const char* name;  // "m", "cm", "mm", "in"
   double metres_per_unit;
 };
 

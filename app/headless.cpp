@@ -39,8 +39,7 @@ double render_frames(const Options& options, AppState& state, ViewerResources& r
     render_viewer_frame(state, resources, target.width(), target.height(), ViewInput{});
     ui.end_frame();
     glFinish();
-    const double ms =
-        std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count();
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count();
     if (i < 0) continue;
     total_ms += ms;
     state.stats.frame_ms = state.stats.rendered == 0 ? ms : 0.9 * state.stats.frame_ms + 0.1 * ms;
@@ -53,7 +52,8 @@ double render_frames(const Options& options, AppState& state, ViewerResources& r
 
 int run_headless(const Options& options, AppState& state) {
   EglContext egl;
-  if (Status s = egl.create(); !s) return fail("kosei: cannot create a headless GL context: " + s.error().what());
+  if (Status s = egl.create(); !s)
+    return fail("kosei: cannot create a headless GL context: " + s.error().what());
   Offscreen target;
   if (Status s = target.create(options.width, options.height, kSamples); !s)
     return fail("kosei: " + s.error().what());

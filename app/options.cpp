@@ -6,7 +6,9 @@ namespace kosei {
 
 namespace {
 
-Error option_error(const std::string& message) { return Error{"", 0, "kosei: " + message}; }
+Error option_error(const std::string& message) {
+  return Error{"", 0, "kosei: " + message};
+}
 
 bool parse_int(const std::string& text, int& out) {
   const char* end = text.data() + text.size();

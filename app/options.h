@@ -16,7 +16,7 @@ struct Options {
   std::string screenshot;          // PNG written after the last frame ("" = none)
   int width = 1280;                // window or offscreen size in pixels
   int height = 720;
-  bool paused = false;             // start with playback paused
+  bool paused = false;  // start with playback paused
   bool help = false;
 };
 

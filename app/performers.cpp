@@ -15,12 +15,12 @@ namespace kosei {
 namespace {
 
 constexpr glm::vec3 kPalette[] = {
-      {0.96f, 0.62f, 0.28f},  // amber
-      {0.30f, 0.76f, 0.88f},  // sky blue
-      {0.68f, 0.54f, 0.96f},  // violet
-      {0.52f, 0.82f, 0.42f},  // green
-      {0.94f, 0.46f, 0.58f},  // rose
-      {0.92f, 0.84f, 0.40f},  // sand
+    {0.96f, 0.62f, 0.28f},  // amber
+    {0.30f, 0.76f, 0.88f},  // sky blue
+    {0.68f, 0.54f, 0.96f},  // violet
+    {0.52f, 0.82f, 0.42f},  // green
+    {0.94f, 0.46f, 0.58f},  // rose
+    {0.92f, 0.84f, 0.40f},  // sand
 };
 
 }  // namespace
@@ -35,8 +35,8 @@ namespace {
 // Hands and feet, the end effectors whose paths the paper's analysis follows.
 std::vector<int> end_effectors(const BodyMap& map) {
   std::vector<int> joints;
-  for (BodyPart part : {BodyPart::LeftHand, BodyPart::RightHand, BodyPart::LeftFoot,
-                        BodyPart::RightFoot}) {
+  for (BodyPart part :
+       {BodyPart::LeftHand, BodyPart::RightHand, BodyPart::LeftFoot, BodyPart::RightFoot}) {
     if (map.joint(part) >= 0) joints.push_back(map.joint(part));
   }
   return joints;
@@ -46,8 +46,10 @@ std::vector<int> end_effectors(const BodyMap& map) {
 double first_frame_stature(const Motion& motion) {
   if (motion.frame_count < 1) return 0.0;
   double lo = INFINITY, hi = -INFINITY;
-  for (const Vec3& p : end_site_positions(motion, 0)) lo = std::min(lo, p.y()), hi = std::max(hi, p.y());
-  for (const Vec3& p : world_positions(motion, 0)) lo = std::min(lo, p.y()), hi = std::max(hi, p.y());
+  for (const Vec3& p : end_site_positions(motion, 0))
+    lo = std::min(lo, p.y()), hi = std::max(hi, p.y());
+  for (const Vec3& p : world_positions(motion, 0))
+    lo = std::min(lo, p.y()), hi = std::max(hi, p.y());
   return hi - lo;
 }
 
@@ -103,9 +105,9 @@ void load_file_performers(AppState& state, const std::vector<std::string>& files
 void apply_mirroring(Performer& performer) {
   if (performer.shown_mirrored == performer.mirrored) return;
   performer.shown_mirrored = performer.mirrored;
-  performer.motion = performer.mirrored
-                         ? mirror_motion(performer.original, find_body_map(performer.original.skeleton))
-                         : performer.original;
+  performer.motion = performer.mirrored ? mirror_motion(performer.original,
+                                                        find_body_map(performer.original.skeleton))
+                                        : performer.original;
 }
 
 }  // namespace kosei

@@ -13,7 +13,8 @@ Timeline make_timeline(const std::vector<Performer>& performers) {
     timeline.duration = std::max(timeline.duration, p.motion.duration());
     timeline.frame_time = std::min(timeline.frame_time, p.motion.frame_time);
   }
-  timeline.frame_count = 1 + static_cast<int>(std::llround(timeline.duration / timeline.frame_time));
+  timeline.frame_count =
+      1 + static_cast<int>(std::llround(timeline.duration / timeline.frame_time));
   return timeline;
 }
 

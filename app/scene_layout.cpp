@@ -20,6 +20,9 @@ glm::vec3 to_display(const Performer& performer, const Vec3& p) {
 
 namespace {
 
+constexpr float kLaneGap = 0.5f;       // metres between neighbouring sweeps
+constexpr float kMinLaneWidth = 0.9f;  // metres, so that still performers are not crowded
+
 // Adds the drawn bones of `performer` at `frame` (so a placement joint such as Bandai's
 // joint_Root at the origin, which is not drawn, does not count).
 void add_pose(Box& box, const Performer& performer, int frame, const glm::vec3& offset,
@@ -40,16 +43,10 @@ Box performer_sweep(const Performer& performer) {
   const Motion& m = performer.motion;
   const int step = std::max(1, m.frame_count / 240);
   std::vector<Transform> scratch;
-  for (int f = 0; f < m.frame_count; f += step) add_pose(box, performer, f, glm::vec3(0.0f), scratch);
+  for (int f = 0; f < m.frame_count; f += step)
+    add_pose(box, performer, f, glm::vec3(0.0f), scratch);
   return box;
 }
-
-namespace {
-
-constexpr float kLaneGap = 0.5f;         // metres between neighbouring sweeps
-constexpr float kMinLaneWidth = 0.9f;    // metres, so that still performers are not crowded
-
-}  // namespace
 
 void layout_performers(AppState& state) {
   std::vector<Box> sweeps;
@@ -90,10 +87,6 @@ Box scene_box(const AppState& state) {
   return box;
 }
 
-}  // namespace kosei
-
-namespace kosei {
-
 Box current_box(const AppState& state) {
   Box box;
   std::vector<Transform> scratch;
@@ -107,9 +100,13 @@ Box current_box(const AppState& state) {
 glm::vec3 performers_centre(const AppState& state) {
   glm::vec3 sum(0.0f);
   int count = 0;
+  std::vector<Transform> scratch;
   for (const Performer& p : state.performers) {
     if (!p.visible || p.motion.frame_count < 1) continue;
-    sum += to_display(p, p.motion.root_positions[frame_at(p.motion, state.playback.time)]);
+    Box box;
+    add_pose(box, p, frame_at(p.motion, state.playback.time), p.offset, scratch);
+    if (box.empty()) continue;
+    sum += (box.lo + box.hi) * 0.5f;
     ++count;
   }
   return count > 0 ? sum / static_cast<float>(count) : glm::vec3(0.0f);

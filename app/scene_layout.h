@@ -24,8 +24,8 @@ glm::vec3 to_display(const Vec3& p, double metres_per_unit, const glm::vec3& off
 // The same for a point of `performer` (its unit and lane offset).
 glm::vec3 to_display(const Performer& performer, const Vec3& p);
 
-// The box swept by every joint of the performer over its motion (sampled at most 240 frames),
-// in display space without the lane offset.
+// The box swept by the performer's drawn bones over its motion (sampled at most 240 frames), in
+// display space without the lane offset.
 Box performer_sweep(const Performer& performer);
 
 // Sets every performer's offset. Side by side: each sweep is centred on its own lane, lanes are
@@ -36,11 +36,11 @@ void layout_performers(AppState& state);
 // The box of every visible performer over its whole motion, lane offsets included.
 Box scene_box(const AppState& state);
 
-// The box of every visible performer's joints at the current playback time.
+// The box of every visible performer's drawn bones at the current playback time.
 Box current_box(const AppState& state);
 
-// The mean display-space root position of the visible performers at the current playback time
-// (the origin when none is visible).
+// The mean of the visible performers' pose centres (the middle of each one's drawn bones) at the
+// current playback time; the origin when none is visible.
 glm::vec3 performers_centre(const AppState& state);
 
 }  // namespace kosei

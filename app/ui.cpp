@@ -1,8 +1,8 @@
 #include "app/ui.h"
 
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
 
 #include <filesystem>
 
@@ -10,7 +10,9 @@ namespace kosei {
 
 namespace {
 
-ImVec4 rgba(float r, float g, float b, float a = 1.0f) { return ImVec4(r, g, b, a); }
+ImVec4 rgba(float r, float g, float b, float a = 1.0f) {
+  return ImVec4(r, g, b, a);
+}
 
 // A calm dark theme: near-black panels, soft borders, one warm accent for active controls.
 void apply_theme() {

@@ -19,7 +19,9 @@ ImU32 colour_u32(const glm::vec3& c, float alpha = 1.0f) {
   return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, alpha));
 }
 
-ImVec4 dim_text() { return ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]; }
+ImVec4 dim_text() {
+  return ImGui::GetStyle().Colors[ImGuiCol_TextDisabled];
+}
 
 // Space toggles playback, Left/Right step one frame, Home jumps to the start, Tab shows or
 // hides the scene panel.
@@ -29,8 +31,10 @@ void handle_shortcuts(AppState& state, const Timeline& timeline) {
   Playback& playback = state.playback;
   if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false))
     playback.playing = !playback.playing;
-  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) step_playback(playback, timeline, -1);
-  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) step_playback(playback, timeline, 1);
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow)))
+    step_playback(playback, timeline, -1);
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow)))
+    step_playback(playback, timeline, 1);
   if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Tab), false))
     state.view.show_panel = !state.view.show_panel;
   if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Home), false)) {
@@ -42,7 +46,8 @@ void handle_shortcuts(AppState& state, const Timeline& timeline) {
 void performer_details(Performer& p, int index, Requests& requests) {
   ImGui::PushID(index);
   ImGui::ColorButton("##colour", ImVec4(p.colour.r, p.colour.g, p.colour.b, 1.0f),
-                     ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoDragDrop, ImVec2(14, 14));
+                     ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoDragDrop,
+                     ImVec2(14, 14));
   ImGui::SameLine();
   ImGui::Checkbox("##visible", &p.visible);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("show or hide this performer");
@@ -54,8 +59,8 @@ void performer_details(Performer& p, int index, Requests& requests) {
   ImGui::TextUnformatted(p.source.c_str());
   ImGui::PopTextWrapPos();
   const Motion& m = p.motion;
-  ImGui::Text("%d joints  %d fr  %.0f fps  %.1f s  %.2f m", m.joint_count(), m.frame_count,
-              m.fps(), m.duration(), p.stature * p.unit.metres_per_unit);
+  ImGui::Text("%d joints  %d fr  %.0f fps  %.1f s  %.2f m", m.joint_count(), m.frame_count, m.fps(),
+              m.duration(), p.stature * p.unit.metres_per_unit);
   ImGui::PopStyleColor();
   if (ImGui::Checkbox("mirror", &p.mirrored)) requests.remirror = true;
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("swap left and right (partner dances)");
@@ -162,7 +167,8 @@ void transport_buttons(AppState& state, const Timeline& timeline) {
 
 void transport_bar(AppState& state, const Timeline& timeline) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(kMargin, display.y - kTransportHeight - kMargin), ImGuiCond_Always);
+  ImGui::SetNextWindowPos(ImVec2(kMargin, display.y - kTransportHeight - kMargin),
+                          ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(display.x - 2.0f * kMargin, kTransportHeight), ImGuiCond_Always);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |

@@ -84,8 +84,9 @@ int run_viewer(const Options& options, AppState& state) {
     ui.begin_window_frame();
     render_viewer_frame(state, resources, width, height, ui.view_input());
     ui.end_frame();
-    state.stats.frame_ms = 0.9 * state.stats.frame_ms +
-                           0.1 * std::chrono::duration<double, std::milli>(Clock::now() - now).count();
+    state.stats.frame_ms =
+        0.9 * state.stats.frame_ms +
+        0.1 * std::chrono::duration<double, std::milli>(Clock::now() - now).count();
     ++state.stats.rendered;
     const bool last_frame = options.frames > 0 && frame + 1 >= options.frames;
     if (last_frame && !options.screenshot.empty()) {

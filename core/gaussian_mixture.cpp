@@ -150,9 +150,8 @@ double percentile(std::vector<double> x, double q) {
 }
 
 Params initial_params(const std::vector<double>& xs, const std::vector<Peak>& peaks, int k,
-                      const Samples& data, const Bounds& bounds, bool background) {
+                      const Samples& data, const Bounds& bounds, double floor_level) {
   Params p;
-  p.has_background = background;
   p.centre = initial_centres(peaks, k, data.length);
   const double top = *std::max_element(xs.begin(), xs.end());
   double total = 0.0;
@@ -165,10 +164,8 @@ Params initial_params(const std::vector<double>& xs, const std::vector<Peak>& pe
     p.weight.push_back((xs[c] + 0.01 * top) * p.sigma.back());
     total += p.weight.back();
   }
-  if (background) {
-    const double floor_level = percentile(xs, 0.1);
-    p.background = std::clamp(floor_level * data.length / data.mass, 1e-3, 0.5);
-  }
+  p.background = std::clamp(floor_level * data.length / data.mass, 0.0, 0.5);
+  p.has_background = p.background > 0.0;
   for (double& w : p.weight) w *= (1.0 - p.background) / total;
   return p;
 }
@@ -267,6 +264,10 @@ void maximisation(const Samples& d, const Params& p, const Workspace& ws, const 
   const int k_count = p.size();
   const int n = d.length;
   next = p;
+  // The floor's weight is fixed; the Gaussians share the rest in proportion to their
+  // responsibilities (the maximiser under that constraint).
+  const double responsible = 1.0 - ws.background;
+  const double gaussian_share = responsible > kTiny ? (1.0 - p.background) / responsible : 1.0;
   for (int k = 0; k < k_count; ++k) {
     const double* dens = ws.density.data() + static_cast<std::size_t>(k) * n;
     const double c = p.centre[k];
@@ -285,14 +286,13 @@ void maximisation(const Samples& d, const Params& p, const Workspace& ws, const 
       s1 += o.weight * dt;
       s2 += o.weight * dt * dt;
     }
-    next.weight[k] = s0;
+    next.weight[k] = s0 * gaussian_share;
     if (s0 <= kTiny) continue;  // a dead component keeps its place and width
     const double shift = s1 / s0;
     next.centre[k] = c + shift;
     const double var = std::max(0.0, s2 / s0 - shift * shift);
     next.sigma[k] = std::clamp(std::sqrt(var), bounds.sigma_min, bounds.sigma_max);
   }
-  if (p.has_background) next.background = ws.background;
 }
 
 bool parameters_settled(const Params& a, const Params& b) {
@@ -301,7 +301,7 @@ bool parameters_settled(const Params& a, const Params& b) {
     if (std::abs(a.sigma[k] - b.sigma[k]) > 1e-9) return false;
     if (std::abs(a.weight[k] - b.weight[k]) > 1e-12) return false;
   }
-  return std::abs(a.background - b.background) <= 1e-12;
+  return true;
 }
 
 struct Fit {
@@ -337,7 +337,7 @@ Fit run_em(const Samples& d, Params p, const Bounds& bounds, const MixtureOption
 
 double bic(const Fit& fit, const Samples& d) {
   const int k = fit.params.size();
-  const int free = 3 * k - 1 + (fit.params.has_background ? 1 : 0);
+  const int free = 3 * k - 1;  // the floor is not fitted
   return -2.0 * fit.log_likelihood + free * std::log(d.sample_size);
 }
 
@@ -349,9 +349,9 @@ Bounds bounds_for(const MixtureOptions& o, int k, int length) {
 }
 
 Fit fit_k(const Samples& d, const std::vector<double>& xs, const std::vector<Peak>& peaks, int k,
-          const MixtureOptions& o) {
+          double floor_level, const MixtureOptions& o) {
   const Bounds bounds = bounds_for(o, k, d.length);
-  return run_em(d, initial_params(xs, peaks, k, d, bounds, o.background), bounds, o);
+  return run_em(d, initial_params(xs, peaks, k, d, bounds, floor_level), bounds, o);
 }
 
 GaussianMixture to_mixture(const Fit& fit, const Samples& d) {

@@ -15,12 +15,15 @@ constexpr float kMaxDistance = 500.0f;
 
 // Unit vector from the target towards the eye.
 glm::vec3 camera_back(const OrbitCamera& c) {
-  return {std::cos(c.pitch) * std::sin(c.yaw), std::sin(c.pitch), std::cos(c.pitch) * std::cos(c.yaw)};
+  return {std::cos(c.pitch) * std::sin(c.yaw), std::sin(c.pitch),
+          std::cos(c.pitch) * std::cos(c.yaw)};
 }
 
 }  // namespace
 
-glm::vec3 camera_eye(const OrbitCamera& c) { return c.target + camera_back(c) * c.distance; }
+glm::vec3 camera_eye(const OrbitCamera& c) {
+  return c.target + camera_back(c) * c.distance;
+}
 
 CameraView camera_view(const OrbitCamera& c, int width, int height) {
   CameraView v;
@@ -47,7 +50,8 @@ void camera_pan(OrbitCamera& c, float dx, float dy, float viewport_height) {
   const glm::vec3 right = glm::normalize(glm::cross(glm::vec3(0.0f, 1.0f, 0.0f), back));
   const glm::vec3 up = glm::cross(back, right);
   // World units per pixel at the target's depth.
-  const float scale = 2.0f * c.distance * std::tan(c.fov_y * 0.5f) / std::max(viewport_height, 1.0f);
+  const float scale =
+      2.0f * c.distance * std::tan(c.fov_y * 0.5f) / std::max(viewport_height, 1.0f);
   c.target += (-dx * right + dy * up) * scale;
 }
 

@@ -8,10 +8,10 @@ namespace kosei {
 
 struct OrbitCamera {
   glm::vec3 target{0.0f, 1.0f, 0.0f};  // point looked at and orbited around (world units)
-  float yaw = 0.0f;       // radians about +Y; 0 looks from +Z towards -Z
-  float pitch = 0.25f;    // radians above the horizon, clamped to (-1.5, 1.5)
-  float distance = 6.0f;  // from the eye to the target (> 0)
-  float fov_y = 0.6f;     // vertical field of view, radians
+  float yaw = 0.0f;                    // radians about +Y; 0 looks from +Z towards -Z
+  float pitch = 0.25f;                 // radians above the horizon, clamped to (-1.5, 1.5)
+  float distance = 6.0f;               // from the eye to the target (> 0)
+  float fov_y = 0.6f;                  // vertical field of view, radians
   // Where the target appears on screen, in normalised device coordinates ((0, 0) = the centre):
   // a lens shift that keeps the scene in the part of the window not covered by panels.
   glm::vec2 screen_offset{0.0f};

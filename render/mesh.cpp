@@ -28,7 +28,8 @@ void append_grid_indices(MeshData& mesh, int rows, int segments) {
   const auto stride = static_cast<std::uint32_t>(segments + 1);
   for (int r = 0; r + 1 < rows; ++r) {
     for (int s = 0; s < segments; ++s) {
-      const std::uint32_t a = static_cast<std::uint32_t>(r) * stride + static_cast<std::uint32_t>(s);
+      const std::uint32_t a =
+          static_cast<std::uint32_t>(r) * stride + static_cast<std::uint32_t>(s);
       const std::uint32_t b = a + stride;
       mesh.indices.insert(mesh.indices.end(), {a, a + 1, b, b, a + 1, b + 1});
     }
@@ -44,8 +45,9 @@ MeshData make_bone_mesh(int segments) {
     const float t = static_cast<float>(r) / static_cast<float>(kRows - 1);
     const float dt = 1e-3f;
     const float radius = bone_profile(t);
-    const float slope = (bone_profile(std::min(1.0f, t + dt)) - bone_profile(std::max(0.0f, t - dt))) /
-                        (std::min(1.0f, t + dt) - std::max(0.0f, t - dt));
+    const float slope =
+        (bone_profile(std::min(1.0f, t + dt)) - bone_profile(std::max(0.0f, t - dt))) /
+        (std::min(1.0f, t + dt) - std::max(0.0f, t - dt));
     for (int s = 0; s <= segments; ++s) {
       const float angle = kTwoPi * static_cast<float>(s) / static_cast<float>(segments);
       const glm::vec3 radial(std::cos(angle), 0.0f, -std::sin(angle));
@@ -61,7 +63,8 @@ MeshData make_bone_mesh(int segments) {
 MeshData make_sphere_mesh(int rings, int segments) {
   MeshData mesh;
   for (int r = 0; r <= rings; ++r) {
-    const float polar = std::numbers::pi_v<float> * static_cast<float>(r) / static_cast<float>(rings);
+    const float polar =
+        std::numbers::pi_v<float> * static_cast<float>(r) / static_cast<float>(rings);
     for (int s = 0; s <= segments; ++s) {
       const float angle = kTwoPi * static_cast<float>(s) / static_cast<float>(segments);
       // Rows run from the north pole down, so +sin keeps the winding counter-clockwise outside.
@@ -74,7 +77,9 @@ MeshData make_sphere_mesh(int rings, int segments) {
   return mesh;
 }
 
-InstancedMesh::InstancedMesh(InstancedMesh&& other) noexcept { *this = std::move(other); }
+InstancedMesh::InstancedMesh(InstancedMesh&& other) noexcept {
+  *this = std::move(other);
+}
 
 InstancedMesh& InstancedMesh::operator=(InstancedMesh&& other) noexcept {
   if (this != &other) {
@@ -89,7 +94,9 @@ InstancedMesh& InstancedMesh::operator=(InstancedMesh&& other) noexcept {
   return *this;
 }
 
-InstancedMesh::~InstancedMesh() { release(); }
+InstancedMesh::~InstancedMesh() {
+  release();
+}
 
 void InstancedMesh::release() {
   if (vao_ == 0) return;

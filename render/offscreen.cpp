@@ -10,13 +10,18 @@ namespace {
 
 std::string framebuffer_status_name(GLenum status) {
   switch (status) {
-    case GL_FRAMEBUFFER_UNDEFINED: return "GL_FRAMEBUFFER_UNDEFINED";
-    case GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT: return "GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT";
+    case GL_FRAMEBUFFER_UNDEFINED:
+      return "GL_FRAMEBUFFER_UNDEFINED";
+    case GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT:
+      return "GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT";
     case GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT:
       return "GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT";
-    case GL_FRAMEBUFFER_UNSUPPORTED: return "GL_FRAMEBUFFER_UNSUPPORTED";
-    case GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE: return "GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE";
-    default: return "framebuffer status " + std::to_string(status);
+    case GL_FRAMEBUFFER_UNSUPPORTED:
+      return "GL_FRAMEBUFFER_UNSUPPORTED";
+    case GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE:
+      return "GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE";
+    default:
+      return "framebuffer status " + std::to_string(status);
   }
 }
 
@@ -62,7 +67,9 @@ std::vector<std::uint8_t> read_pixels_rgba(GLuint framebuffer, int width, int he
   return pixels;
 }
 
-Offscreen::~Offscreen() { release(); }
+Offscreen::~Offscreen() {
+  release();
+}
 
 void Offscreen::release() {
   const GLuint fbos[] = {draw_fbo_, resolve_fbo_};
@@ -76,8 +83,9 @@ void Offscreen::release() {
 Status Offscreen::create(int width, int height, int samples) {
   release();
   if (width <= 0 || height <= 0)
-    return Error{"", 0, "offscreen size must be positive, got " + std::to_string(width) + "x" +
-                            std::to_string(height)};
+    return Error{"", 0,
+                 "offscreen size must be positive, got " + std::to_string(width) + "x" +
+                     std::to_string(height)};
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples_ = std::clamp(samples, 0, static_cast<int>(max_samples));
@@ -89,8 +97,8 @@ Status Offscreen::create(int width, int height, int samples) {
     return s;
   if (samples_ > 0) {
     GLuint unused_depth = 0;
-    if (Status s = make_framebuffer(width, height, 0, false, resolve_fbo_, resolve_rb_,
-                                    unused_depth);
+    if (Status s =
+            make_framebuffer(width, height, 0, false, resolve_fbo_, resolve_rb_, unused_depth);
         !s)
       return s;
   }

@@ -85,7 +85,8 @@ Result<ShaderProgram> compile_program(const std::string& name, std::string_view 
   glDeleteShader(fs);
   GLint ok = GL_FALSE;
   glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
-  if (ok != GL_TRUE) return shader_error(name, "program failed to link", gl::program_info_log(program.id()));
+  if (ok != GL_TRUE)
+    return shader_error(name, "program failed to link", gl::program_info_log(program.id()));
   if (std::string error = gl::check_error("compile_program"); !error.empty())
     return Error{name, 0, error};
   return program;

@@ -11,7 +11,7 @@ glm::vec3 to_glm(const Vec3& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
 }
 
-constexpr float kMinBoneLength = 1e-4f;  // display units; shorter bones are not drawn
+constexpr float kMinBoneLength = 1e-4f;       // display units; shorter bones are not drawn
 constexpr float kFullThicknessLength = 6.0f;  // bones this many thicknesses long get it all
 
 // Bone radius: sub-linear in length, so spine segments stay sturdy while fingers get slim.
@@ -24,7 +24,8 @@ float bone_radius(float length, float thickness) {
 glm::vec4 head_sphere(const glm::vec3& joint, const glm::vec3* tip, const glm::vec3& up,
                       float thickness) {
   if (tip != nullptr) {
-    const float r = std::clamp(0.45f * glm::length(*tip - joint), 1.5f * thickness, 2.1f * thickness);
+    const float r =
+        std::clamp(0.45f * glm::length(*tip - joint), 1.5f * thickness, 2.1f * thickness);
     return {(joint + *tip) * 0.5f, r};
   }
   const float r = 1.9f * thickness;
@@ -78,7 +79,10 @@ void append_shadow(std::vector<MeshInstance>& out, glm::vec3 a, glm::vec3 b, flo
   const glm::vec3 dir = length > 1e-5f ? along / length : glm::vec3(1, 0, 0);
   const glm::vec3 side(-dir.z, 0.0f, dir.x);
   const glm::vec3 origin = (a + b) * 0.5f + glm::vec3(0, 0.002f, 0);
-  out.push_back({dir * (0.5f * length + spread), {0, 1, 0}, side * spread, origin,
+  out.push_back({dir * (0.5f * length + spread),
+                 {0, 1, 0},
+                 side * spread,
+                 origin,
                  {0, 0, 0, strength * fade * fade}});
 }
 
@@ -98,7 +102,10 @@ void append_body_shadow(std::vector<MeshInstance>& out, const SkeletonPose& pose
     extent = glm::max(extent, glm::abs(glm::vec2(j.x - centre.x, j.z - centre.z)));
   extent = glm::clamp(extent * 1.3f, glm::vec2(0.18f), glm::vec2(0.8f));
   const float fade = 1.0f - std::clamp(std::max(lowest, 0.0f) / 0.8f, 0.0f, 1.0f);
-  out.push_back({{extent.x, 0, 0}, {0, 1, 0}, {0, 0, extent.y}, {centre.x, 0.002f, centre.z},
+  out.push_back({{extent.x, 0, 0},
+                 {0, 1, 0},
+                 {0, 0, extent.y},
+                 {centre.x, 0.002f, centre.z},
                  {0, 0, 0, 0.55f * strength * fade}});
 }
 
@@ -123,8 +130,10 @@ SkeletonPose make_skeleton_pose(const Skeleton& skeleton, std::span<const Transf
     const int p = skeleton.parents[j];
     if (p < 0 || is_placement_bone(skeleton, j)) continue;
     add_bone(p, place(world[p].translation), place(world[j].translation));
-    joint_radius[j] = std::max(joint_radius[j], 0.35f * bone_radius(glm::length(
-        place(world[j].translation) - place(world[p].translation)), thickness));
+    joint_radius[j] = std::max(
+        joint_radius[j],
+        0.35f * bone_radius(glm::length(place(world[j].translation) - place(world[p].translation)),
+                            thickness));
   }
   for (int j = 0; j < n; ++j) {
     const auto& site = skeleton.end_sites[j];
@@ -133,16 +142,18 @@ SkeletonPose make_skeleton_pose(const Skeleton& skeleton, std::span<const Transf
     add_bone(j, place(world[j].translation), place(tip));
   }
   for (int j = 0; j < n; ++j)
-    if (joint_radius[j] > 0.0f) pose.joints.emplace_back(place(world[j].translation), joint_radius[j]);
+    if (joint_radius[j] > 0.0f)
+      pose.joints.emplace_back(place(world[j].translation), joint_radius[j]);
   if (style.head_joint >= 0 && style.head_joint < n) {
     const int h = style.head_joint;
     const glm::vec3 joint = place(world[h].translation);
     const auto& site = skeleton.end_sites[h];
     const glm::vec3 tip = site ? place(world[h].translation + world[h].rotation * *site) : joint;
     const int parent = skeleton.parents[h];
-    const glm::vec3 from_parent = parent >= 0 ? joint - place(world[parent].translation) : glm::vec3(0);
-    const glm::vec3 up = glm::length(from_parent) > 1e-6f ? glm::normalize(from_parent)
-                                                          : glm::vec3(0, 1, 0);
+    const glm::vec3 from_parent =
+        parent >= 0 ? joint - place(world[parent].translation) : glm::vec3(0);
+    const glm::vec3 up =
+        glm::length(from_parent) > 1e-6f ? glm::normalize(from_parent) : glm::vec3(0, 1, 0);
     pose.joints.push_back(head_sphere(joint, site ? &tip : nullptr, up, thickness));
   }
   return pose;

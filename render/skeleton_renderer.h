@@ -26,15 +26,15 @@ struct BoneSegment {
 // One skeleton's pose in display space.
 struct SkeletonPose {
   std::vector<BoneSegment> bones;
-  std::vector<glm::vec4> joints;  // xyz centre, w sphere radius
+  std::vector<glm::vec4> joints;       // xyz centre, w sphere radius
   glm::vec3 colour{0.9f, 0.6f, 0.3f};  // sRGB
 };
 
 // How one skeleton is drawn.
 struct SkeletonStyle {
   glm::vec3 colour{0.9f, 0.6f, 0.3f};  // sRGB
-  float thickness = 0.035f;  // radius of the thickest bones, display units
-  int head_joint = -1;       // drawn as a head-sized sphere instead of a bone (-1: none)
+  float thickness = 0.035f;            // radius of the thickest bones, display units
+  int head_joint = -1;                 // drawn as a head-sized sphere instead of a bone (-1: none)
 };
 
 // Builds the pose of `skeleton` from its world transforms (`world.size()` == joint_count, from
@@ -50,7 +50,7 @@ SkeletonPose make_skeleton_pose(const Skeleton& skeleton, std::span<const Transf
 struct SkeletonLighting {
   glm::vec3 key_direction = glm::normalize(glm::vec3(-0.45f, 0.85f, 0.55f));  // towards the light
   float rim_strength = 0.35f;
-  float shadow_strength = 0.6f;   // 0 disables the contact shadows
+  float shadow_strength = 0.6f;  // 0 disables the contact shadows
 };
 
 // GPU resources for drawing skeletons; create after a GL 3.3 context is current.

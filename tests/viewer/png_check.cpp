@@ -27,7 +27,8 @@ struct Image {
   int width = 0, height = 0;
   std::vector<unsigned char> rgba;
   const unsigned char* at(int x, int y) const {
-    return rgba.data() + (static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) * 4;
+    return rgba.data() +
+           (static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) * 4;
   }
 };
 
@@ -168,7 +169,8 @@ int main(int argc, char** argv) {
     } else if (option == "--min-colours") {
       ok = check_colours(image, std::atol(value.c_str())) && ok;
     } else if (option == "--region") {
-      if (std::sscanf(value.c_str(), "%d,%d,%d,%d", &region.x, &region.y, &region.w, &region.h) != 4)
+      if (std::sscanf(value.c_str(), "%d,%d,%d,%d", &region.x, &region.y, &region.w, &region.h) !=
+          4)
         return usage("bad --region");
       region = clamp_region(region, image);
     } else if (option == "--colour") {

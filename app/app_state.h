@@ -24,7 +24,10 @@ struct Performer {
   LengthUnit unit{"m", 1.0};    // the file's unit, guessed from the height; display is metres
   glm::vec3 colour{1.0f};       // sRGB
   bool visible = true;
-  glm::vec3 offset{0.0f};         // display-space translation that places the performer in its lane
+  // Placement in display space after scaling to metres: a turn about the vertical axis (walkers
+  // are turned to walk the same way when side by side), then a translation into the lane.
+  float yaw = 0.0f;
+  glm::vec3 offset{0.0f};
   std::vector<int> trail_joints;  // joints whose recent path is drawn (hands, feet)
   int head_joint = -1;            // drawn as a sphere (-1 when the body map has no head)
 };

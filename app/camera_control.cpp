@@ -8,8 +8,7 @@ namespace kosei {
 
 namespace {
 
-constexpr float kMaxSweepToFrame = 5.0f;  // metres; beyond this the camera follows instead
-constexpr float kFollowMargin = 0.5f;     // metres around the current poses when following
+constexpr float kFollowMargin = 0.5f;  // metres around the current poses when following
 
 }  // namespace
 
@@ -28,8 +27,7 @@ void frame_all(AppState& state, float aspect, const ScreenRegion& region) {
   camera.pitch = 0.24f;
   Box box = scene_box(state);
   const Box now = current_box(state);
-  const glm::vec3 sweep = box.hi - box.lo;
-  state.view.follow = !now.empty() && std::max(sweep.x, sweep.z) > kMaxSweepToFrame;
+  state.view.follow = !now.empty() && travels(box);
   if (state.view.follow) {
     box = now;
     box.lo -= glm::vec3(kFollowMargin, 0.0f, kFollowMargin);

@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   const kosei::Result<kosei::Options> options = kosei::parse_options(args);
   if (!options) {
-    std::cerr << options.error().what() << "\n" << kosei::usage_text();
+    std::cerr << options.error().what() << "\nkosei: run 'kosei --help' for usage\n";
     return 2;
   }
   if (options->help) {

@@ -52,7 +52,8 @@ const char* usage_text() {
          "                      needs --frames and --screenshot\n"
          "  -h, --help          show this help\n"
          "mouse: left drag orbits, middle or shift+left drag pans, wheel zooms.\n"
-         "keys: Space play/pause, Left/Right step one frame, Home go to the start.\n";
+         "keys: Space play/pause, Left/Right step one frame, Home go to the start,\n"
+         "      Tab show/hide the scene panel.\n";
 }
 
 Result<Options> parse_options(const std::vector<std::string>& args) {

@@ -52,8 +52,7 @@ void build_scene_frame(const AppState& state, std::vector<Transform>& scratch, S
     style.colour = p.colour;
     style.thickness = std::max(0.004f, kThicknessPerHeight * height_m) * state.view.bone_thickness;
     style.head_joint = p.head_joint;
-    out.poses.push_back(
-        make_skeleton_pose(p.motion.skeleton, scratch, p.unit.metres_per_unit, p.offset, style));
+    out.poses.push_back(make_skeleton_pose(p.motion.skeleton, scratch, placement(p), style));
     glm::vec3 top(0.0f, -1e30f, 0.0f);
     glm::vec3 sum(0.0f);
     for (const glm::vec4& joint : out.poses.back().joints) {

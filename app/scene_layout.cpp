@@ -1,78 +1,129 @@
 #include "app/scene_layout.h"
 
 #include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "app/playback.h"
 #include "render/skeleton_renderer.h"
 
 namespace kosei {
 
-glm::vec3 to_display(const Vec3& p, double metres_per_unit, const glm::vec3& offset) {
-  const Vec3 scaled = p * metres_per_unit;
-  return glm::vec3(static_cast<float>(scaled.x()), static_cast<float>(scaled.y()),
-                   static_cast<float>(scaled.z())) +
-         offset;
-}
-
-glm::vec3 to_display(const Performer& performer, const Vec3& p) {
-  return to_display(p, performer.unit.metres_per_unit, performer.offset);
-}
-
 namespace {
 
-constexpr float kLaneGap = 0.5f;       // metres between neighbouring sweeps
+constexpr float kTravelling = 5.0f;    // metres of horizontal sweep
+constexpr float kLaneGap = 0.5f;       // metres between neighbouring lanes
 constexpr float kMinLaneWidth = 0.9f;  // metres, so that still performers are not crowded
 
-// Adds the drawn bones of `performer` at `frame` (so a placement joint such as Bandai's
-// joint_Root at the origin, which is not drawn, does not count).
-void add_pose(Box& box, const Performer& performer, int frame, const glm::vec3& offset,
+// Adds the drawn bones of `performer` at `frame` under `to_display` (so a placement joint such
+// as Bandai's joint_Root at the origin, which is not drawn, does not count).
+void add_pose(Box& box, const Performer& performer, int frame, const glm::mat4& to_display,
               std::vector<Transform>& scratch) {
   world_transforms(performer.motion, frame, scratch);
-  const SkeletonPose pose = make_skeleton_pose(performer.motion.skeleton, scratch,
-                                               performer.unit.metres_per_unit, offset, {});
+  const SkeletonPose pose = make_skeleton_pose(performer.motion.skeleton, scratch, to_display, {});
   for (const BoneSegment& bone : pose.bones) {
     box.add(bone.from);
     box.add(bone.to);
   }
 }
 
+Box pose_box(const Performer& performer, int frame, const glm::mat4& to_display,
+             std::vector<Transform>& scratch) {
+  Box box;
+  add_pose(box, performer, frame, to_display, scratch);
+  return box;
+}
+
+glm::vec3 centre(const Box& b) {
+  return b.empty() ? glm::vec3(0.0f) : (b.lo + b.hi) * 0.5f;
+}
+
+// The yaw that turns a travelling performer's path (first pose to last) towards +Z.
+float travel_yaw(const Performer& p, std::vector<Transform>& scratch) {
+  const glm::mat4 unturned =
+      placement(p, glm::vec3(0.0f)) * glm::rotate(glm::mat4(1.0f), -p.yaw, glm::vec3(0, 1, 0));
+  const glm::vec3 travel = centre(pose_box(p, p.motion.frame_count - 1, unturned, scratch)) -
+                           centre(pose_box(p, 0, unturned, scratch));
+  if (std::abs(travel.x) + std::abs(travel.z) < 1e-3f) return 0.0f;
+  return -std::atan2(travel.x, travel.z);
+}
+
+void layout_side_by_side(AppState& state) {
+  std::vector<Transform> scratch;
+  std::vector<Box> lanes;
+  float total = 0.0f;
+  for (Performer& p : state.performers) {
+    p.yaw = 0.0f;
+    Box lane = performer_sweep(p);
+    if (travels(lane) && p.motion.frame_count > 1) {
+      p.yaw = travel_yaw(p, scratch);
+      lane = pose_box(p, 0, placement(p, glm::vec3(0.0f)), scratch);
+    }
+    lanes.push_back(lane);
+    total += lane.empty() ? kMinLaneWidth : std::max(kMinLaneWidth, lane.hi.x - lane.lo.x);
+  }
+  total += kLaneGap * static_cast<float>(std::max<size_t>(lanes.size(), 1) - 1);
+  float left = -0.5f * total;
+  for (size_t i = 0; i < lanes.size(); ++i) {
+    const Box& b = lanes[i];
+    const float width = b.empty() ? kMinLaneWidth : std::max(kMinLaneWidth, b.hi.x - b.lo.x);
+    const glm::vec3 c = centre(b);
+    state.performers[i].offset = {left + 0.5f * width - c.x, 0.0f, -c.z};
+    left += width + kLaneGap;
+  }
+}
+
+void layout_as_captured(AppState& state) {
+  Box all;
+  for (Performer& p : state.performers) {
+    p.yaw = 0.0f;
+    const Box b = performer_sweep(p);
+    if (b.empty()) continue;
+    all.add(b.lo);
+    all.add(b.hi);
+  }
+  const glm::vec3 c = centre(all);
+  for (Performer& p : state.performers) p.offset = {-c.x, 0.0f, -c.z};
+}
+
 }  // namespace
+
+bool travels(const Box& sweep) {
+  return !sweep.empty() && std::max(sweep.hi.x - sweep.lo.x, sweep.hi.z - sweep.lo.z) > kTravelling;
+}
+
+glm::mat4 placement(const Performer& performer, const glm::vec3& offset) {
+  const auto s = static_cast<float>(performer.unit.metres_per_unit);
+  glm::mat4 m = glm::translate(glm::mat4(1.0f), offset);
+  m = glm::rotate(m, performer.yaw, glm::vec3(0.0f, 1.0f, 0.0f));
+  return glm::scale(m, glm::vec3(s));
+}
+
+glm::mat4 placement(const Performer& performer) {
+  return placement(performer, performer.offset);
+}
+
+glm::vec3 to_display(const Performer& performer, const Vec3& p) {
+  const glm::vec4 q(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()),
+                    1.0f);
+  return glm::vec3(placement(performer) * q);
+}
 
 Box performer_sweep(const Performer& performer) {
   Box box;
   const Motion& m = performer.motion;
   const int step = std::max(1, m.frame_count / 240);
+  const glm::mat4 unplaced = placement(performer, glm::vec3(0.0f));
   std::vector<Transform> scratch;
-  for (int f = 0; f < m.frame_count; f += step)
-    add_pose(box, performer, f, glm::vec3(0.0f), scratch);
+  for (int f = 0; f < m.frame_count; f += step) add_pose(box, performer, f, unplaced, scratch);
   return box;
 }
 
 void layout_performers(AppState& state) {
-  std::vector<Box> sweeps;
-  for (const Performer& p : state.performers) sweeps.push_back(performer_sweep(p));
-  if (state.view.side_by_side) {
-    std::vector<float> widths;
-    float total = 0.0f;
-    for (const Box& b : sweeps) {
-      widths.push_back(b.empty() ? kMinLaneWidth : std::max(kMinLaneWidth, b.hi.x - b.lo.x));
-      total += widths.back();
-    }
-    total += kLaneGap * static_cast<float>(std::max<size_t>(sweeps.size(), 1) - 1);
-    float left = -0.5f * total;
-    for (size_t i = 0; i < sweeps.size(); ++i) {
-      const Box& b = sweeps[i];
-      const glm::vec3 centre = b.empty() ? glm::vec3(0.0f) : (b.lo + b.hi) * 0.5f;
-      state.performers[i].offset = {left + 0.5f * widths[i] - centre.x, 0.0f, -centre.z};
-      left += widths[i] + kLaneGap;
-    }
-  } else {
-    Box all;
-    for (const Box& b : sweeps)
-      if (!b.empty()) all.add(b.lo), all.add(b.hi);
-    const glm::vec3 centre = all.empty() ? glm::vec3(0.0f) : (all.lo + all.hi) * 0.5f;
-    for (Performer& p : state.performers) p.offset = {-centre.x, 0.0f, -centre.z};
-  }
+  if (state.view.side_by_side)
+    layout_side_by_side(state);
+  else
+    layout_as_captured(state);
 }
 
 Box scene_box(const AppState& state) {
@@ -92,7 +143,7 @@ Box current_box(const AppState& state) {
   std::vector<Transform> scratch;
   for (const Performer& p : state.performers) {
     if (!p.visible || p.motion.frame_count < 1) continue;
-    add_pose(box, p, frame_at(p.motion, state.playback.time), p.offset, scratch);
+    add_pose(box, p, frame_at(p.motion, state.playback.time), placement(p), scratch);
   }
   return box;
 }
@@ -103,10 +154,9 @@ glm::vec3 performers_centre(const AppState& state) {
   std::vector<Transform> scratch;
   for (const Performer& p : state.performers) {
     if (!p.visible || p.motion.frame_count < 1) continue;
-    Box box;
-    add_pose(box, p, frame_at(p.motion, state.playback.time), p.offset, scratch);
+    const Box box = pose_box(p, frame_at(p.motion, state.playback.time), placement(p), scratch);
     if (box.empty()) continue;
-    sum += (box.lo + box.hi) * 0.5f;
+    sum += centre(box);
     ++count;
   }
   return count > 0 ? sum / static_cast<float>(count) : glm::vec3(0.0f);

@@ -19,18 +19,26 @@ struct Box {
   }
 };
 
-// Display-space position of a file-space point: scaled to metres, then moved by `offset`.
-glm::vec3 to_display(const Vec3& p, double metres_per_unit, const glm::vec3& offset);
-// The same for a point of `performer` (its unit and lane offset).
+// True when a sweep is too wide to frame at once (a walk across the capture volume): more than
+// 5 m horizontally.
+bool travels(const Box& sweep);
+
+// The file-to-display transform of `performer`: scale to metres, turn by its yaw, move by its
+// offset (or by `offset` in the second form, e.g. zero to get the unplaced sweep).
+glm::mat4 placement(const Performer& performer);
+glm::mat4 placement(const Performer& performer, const glm::vec3& offset);
+// Display-space position of a file-space point of `performer`.
 glm::vec3 to_display(const Performer& performer, const Vec3& p);
 
 // The box swept by the performer's drawn bones over its motion (sampled at most 240 frames), in
-// display space without the lane offset.
+// display space with its yaw but without the lane offset.
 Box performer_sweep(const Performer& performer);
 
-// Sets every performer's offset. Side by side: each sweep is centred on its own lane, lanes are
-// packed left to right along X with a gap and centred on the origin, Z centred on 0. Otherwise
-// performers keep their captured placement, the group centred on the origin.
+// Sets every performer's yaw and offset. Side by side: a performer that travels is turned to
+// travel towards +Z (towards the default camera) and centred on its first pose, so that walkers
+// start side by side and walk the same way; others are centred on their sweep; lanes are packed
+// left to right along X with a gap and centred on the origin, Z centred on 0. Otherwise performers
+// keep their captured placement and heading, the group centred on the origin.
 void layout_performers(AppState& state);
 
 // The box of every visible performer over its whole motion, lane offsets included.

@@ -10,6 +10,7 @@ namespace kosei::cli {
 int run_info(const std::vector<std::string>& args);
 int run_convert(const std::vector<std::string>& args);
 int run_demo(const std::vector<std::string>& args);
+int run_analyze(const std::vector<std::string>& args);
 
 // Prints "kosei-cli: <message>" to stderr and returns the failure exit code (1).
 int fail(const std::string& message);

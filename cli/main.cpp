@@ -12,7 +12,8 @@ constexpr const char* kUsage =
     "commands:\n"
     "  info FILE              print a JSON summary of a motion file\n"
     "  convert IN OUT         convert a motion file (format from the extension)\n"
-    "  demo -o DIR            write the built-in demo pair as two BVH files\n";
+    "  demo -o DIR            write the built-in demo pair as two BVH files\n"
+    "  analyze A B [C ...]    segment performances into basic motions and styles (JSON)\n";
 
 }  // namespace
 
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   if (command == "info") return kosei::cli::run_info(args);
   if (command == "convert") return kosei::cli::run_convert(args);
   if (command == "demo") return kosei::cli::run_demo(args);
+  if (command == "analyze") return kosei::cli::run_analyze(args);
   if (command == "--help" || command == "-h" || command == "help") {
     std::cout << kUsage;
     return 0;

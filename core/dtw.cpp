@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <string>
 
 #if defined(__SSE2__)
@@ -14,6 +15,8 @@ namespace kosei {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Larger feature values could overflow the squared distances and the cumulative costs.
+constexpr double kMaxValue = 1e100;
 
 // Backpointer codes (2 bits per cell): 0 = from the diagonal (k-1, l-1), 1 = from (k-1, l),
 // 2 or 3 = from (k, l-1). See recurse_row().
@@ -130,15 +133,16 @@ class TimeWeight {
   std::vector<double> table_;  // T[k] at k + M
 };
 
-// Euclidean distance of D-vectors; kDims = 0 reads the size from `dims`.
+// Euclidean distance of D-vectors; kDims = 0 reads the size from `dims`. Even and odd values are
+// summed separately (shorter dependency chains), the same order as recurse_row_pair().
 template <int kDims>
 double distance(const double* x, const double* y, int dims) {
   if constexpr (kDims == 1) return std::abs(x[0] - y[0]);  // = sqrt((x-y)^2), without the sqrt
   const int count = kDims > 0 ? kDims : dims;
-  double sum = 0.0;
-#pragma GCC unroll 4
-  for (int d = 0; d < count; ++d) sum += (x[d] - y[d]) * (x[d] - y[d]);
-  return std::sqrt(sum);
+  double even = 0.0, odd = 0.0;
+#pragma GCC unroll 12
+  for (int d = 0; d < count; ++d) (d % 2 == 0 ? even : odd) += (x[d] - y[d]) * (x[d] - y[d]);
+  return std::sqrt(even + odd);
 }
 
 // One row of the recursion over columns lo .. lo + width - 1. above[k] is S(i-1, lo + k - 1),
@@ -238,7 +242,8 @@ void unpack_pair_codes(const std::uint8_t* masks, int width, std::uint8_t* bits_
 // Rows i and i+1 (same column range) together in one SSE2 register, skewed by one column: in
 // step t, lane 1 computes S(i, t) and lane 0 computes S(i+1, t-1), which needs S(i, t-1) and
 // S(i, t-2) from lane 1 of the two previous steps. Two cells per instruction, and two dependency
-// chains in flight. Same arithmetic, in the same order, as fused_row().
+// chains in flight. The same formulas as fused_row() (the incremental weight of row i+1 starts
+// one column earlier, so it may differ in the last bits).
 // above[k] is S(i-1, lo + k - 1) for k in [0, width + 1]; row[k] receives S(i+1, lo + k) for
 // k in [-1, width) (row[-1] = inf); masks[k] receives step k's comparisons (unpack_pair_codes()).
 template <int kDims>
@@ -271,13 +276,15 @@ void recurse_row_pair(const PassInput& in, int i, RowRange r, const double* abov
     const __m128d vertical = _mm_min_pd(up, diagonal);
     const int left_wins = _mm_movemask_pd(_mm_cmplt_pd(left, vertical));
     const int up_wins = _mm_movemask_pd(_mm_cmplt_pd(up, diagonal));
-    __m128d sum = _mm_setzero_pd();
-#pragma GCC unroll 4
+    __m128d even = _mm_setzero_pd(), odd = _mm_setzero_pd();
+#pragma GCC unroll 12
     for (int d = 0; d < count; ++d) {
       const __m128d diff =
           _mm_sub_pd(_mm_loadu_pd(columns + d * stride + k), _mm_loadu_pd(pairs + 2 * d));
+      __m128d& sum = d % 2 == 0 ? even : odd;
       sum = _mm_add_pd(sum, _mm_mul_pd(diff, diff));
     }
+    const __m128d sum = _mm_add_pd(even, odd);
     const __m128d table = _mm_loadh_pd(_mm_load_sd(w_next.table + k), w_i.table + k);
     const __m128d length =
         kDims == 1 ? _mm_andnot_pd(_mm_set1_pd(-0.0),
@@ -334,14 +341,21 @@ RowFunction compute_rows_for(int dims) {
       return compute_rows<3>;
     case 4:
       return compute_rows<4>;
+    case 6:
+      return compute_rows<6>;
+    case 8:
+      return compute_rows<8>;
+    case 12:
+      return compute_rows<12>;
     default:
       return compute_rows<0>;
   }
 }
 
-// One dynamic-programming pass over the band; fills `bits` and returns S(N-1, M-1).
+// One dynamic-programming pass over the band; writes every byte of `bits` (the layout's size)
+// and returns S(N-1, M-1).
 double accumulate_costs(const FeatureView& a, const FeatureView& b, const DtwOptions& options,
-                        const BandLayout& layout, std::vector<std::uint8_t>& bits) {
+                        const BandLayout& layout, std::uint8_t* bits) {
   const int n = a.frames;
   const int m = b.frames;
   const TimeWeight weight(n, m, options);
@@ -361,12 +375,12 @@ double accumulate_costs(const FeatureView& a, const FeatureView& b, const DtwOpt
     for (int j = std::max(prev_hi + 1, r.lo); j <= std::min(r.hi + 1, m); ++j) prev[j + 1] = kInf;
     const double* above = prev.data() + r.lo;  // above[k] is column lo + k - 1 of row i-1
     double* row = cur.data() + r.lo + 1;       // row[k] is column lo + k of the last row done
-    std::uint8_t* bits_i = bits.data() + layout.byte_offset[i];
+    std::uint8_t* bits_i = bits + layout.byte_offset[i];
     if (!weight.usable())
       direct_row(in, i, r, above, row, bits_i);
     else
-      rows(in, i, r, above, row, bits_i, pair ? bits.data() + layout.byte_offset[i + 1] : nullptr,
-           scratch, pair);
+      rows(in, i, r, above, row, bits_i, pair ? bits + layout.byte_offset[i + 1] : nullptr, scratch,
+           pair);
     cur[r.lo] = kInf;  // column lo - 1 of this row is outside the band
     prev_hi = r.hi;
     std::swap(prev, cur);
@@ -375,8 +389,7 @@ double accumulate_costs(const FeatureView& a, const FeatureView& b, const DtwOpt
   return prev[m];
 }
 
-unsigned backpointer(const BandLayout& layout, const std::vector<std::uint8_t>& bits, int i,
-                     int j) {
+unsigned backpointer(const BandLayout& layout, const std::uint8_t* bits, int i, int j) {
   const int k = j - layout.rows[i].lo;
   const std::uint8_t byte = bits[layout.byte_offset[i] + (k >> 2)];
   return (byte >> (2 * (k & 3))) & 3u;
@@ -389,7 +402,7 @@ bool near_band_edge(const BandLayout& layout, int m, int i, int j) {
 }
 
 // Follows the backpointers from (N-1, M-1) to (0, 0).
-void backtrack(const BandLayout& layout, const std::vector<std::uint8_t>& bits, int n, int m,
+void backtrack(const BandLayout& layout, const std::uint8_t* bits, int n, int m,
                DtwResult& result) {
   result.path.clear();
   result.path.reserve(static_cast<std::size_t>(n) + m);
@@ -412,8 +425,8 @@ std::string validate_view(const FeatureView& v, const char* name) {
     return std::string("DTW: sequence ") + name + " is empty";
   const std::int64_t count = static_cast<std::int64_t>(v.frames) * v.dims;
   for (std::int64_t k = 0; k < count; ++k)
-    if (!std::isfinite(v.data[k]))
-      return std::string("DTW: sequence ") + name + " has a non-finite value at frame " +
+    if (!(std::abs(v.data[k]) <= kMaxValue))  // also catches NaN and infinities
+      return std::string("DTW: sequence ") + name + " has a non-finite or huge value at frame " +
              std::to_string(k / v.dims);
   return {};
 }
@@ -453,7 +466,7 @@ Result<DtwResult> dtw_align(const FeatureView& a, const FeatureView& b, const Dt
                           ? std::max<std::int64_t>(64, (longest * std::int64_t{10} + 99) / 100)
                           : options.band;
   DtwResult result;
-  std::vector<std::uint8_t> bits;
+  std::unique_ptr<std::uint8_t[]> bits;  // not zeroed: every byte is written by the pass
   for (;;) {
     const BandLayout layout =
         band_layout(n, m, static_cast<int>(std::min<std::int64_t>(band, longest)));
@@ -462,9 +475,11 @@ Result<DtwResult> dtw_align(const FeatureView& a, const FeatureView& b, const Dt
         return Error{{}, 0, too_large(layout, options.max_backpointer_bytes)};
       break;  // keep the previous pass; its touched_band_edge is set
     }
-    bits.assign(static_cast<std::size_t>(layout.byte_offset.back()), 0);
-    result.cost = accumulate_costs(a, b, options, layout, bits);
-    backtrack(layout, bits, n, m, result);
+    bits.reset();
+    bits = std::make_unique_for_overwrite<std::uint8_t[]>(
+        static_cast<std::size_t>(layout.byte_offset.back()));
+    result.cost = accumulate_costs(a, b, options, layout, bits.get());
+    backtrack(layout, bits.get(), n, m, result);
     result.band = layout.full ? 0 : static_cast<int>(band);
     result.cells = layout.cells;
     ++result.passes;

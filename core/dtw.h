@@ -13,7 +13,9 @@
 // at a time, and is recovered by backtracking the recorded argmins.
 //
 // Memory: two rows of costs plus a backpointer table of 2 bits per evaluated cell (only the
-// cells inside the band), never an N x M table of numbers. Time: O(number of cells in the band).
+// cells inside the band), never an N x M table of numbers. Time: O(number of cells in the band);
+// the inner loop computes two rows at once in SSE2 registers and evaluates the time weight
+// incrementally (no exp per cell), equal to dtw_local_cost() within about 1e-12 relative.
 #pragma once
 
 #include <cstddef>
@@ -53,7 +55,8 @@ struct DtwOptions {
   // Sakoe-Chiba band: cell (i, j) is evaluated when |u_i - v_j| * max(N-1, M-1) <= band, i.e.
   // `band` is a half-width in frames of the longer sequence, around the normalised diagonal.
   // Every row also keeps the cells next to the diagonal point and stays connected to the previous
-  // row, so a path always exists. 0: full (exact) DTW. -1: automatic (see dtw_align()).
+  // row, so a path always exists; rows 2p and 2p+1 share the union of their ranges. 0: full
+  // (exact) DTW. -1: automatic (see dtw_align()).
   int band = -1;
   // Upper bound on the backpointer table (2 bits per cell). An explicit band that needs more is an
   // error; the automatic band stops widening before it would exceed it.
@@ -79,15 +82,15 @@ struct DtwResult {
   std::int64_t cells = 0;          // cells evaluated in the last pass
 };
 
-// Aligns `a` and `b` (both valid views with the same dims, values finite) with `options`
+// Aligns `a` and `b` (both valid views with the same dims, |values| <= 1e100) with `options`
 // (0 <= alpha <= 1, beta >= 0 and finite, band >= -1).
 //
 // Ties between predecessors are broken deterministically: diagonal, then (k-1, l), then (k, l-1).
 // Automatic band: starts at max(64, ceil(0.1 * max(N, M))) frames and doubles while the path
 // touches the band edge, until the band covers the whole table (full DTW, exact) or the next band
 // would exceed max_backpointer_bytes (then touched_band_edge stays set).
-// Errors: invalid views, dims mismatch, non-finite values, invalid options, or an explicit band
-// whose backpointers exceed max_backpointer_bytes.
+// Errors: invalid views, dims mismatch, non-finite or huge values, invalid options, or an explicit
+// band whose backpointers exceed max_backpointer_bytes.
 Result<DtwResult> dtw_align(const FeatureView& a, const FeatureView& b,
                             const DtwOptions& options = {});
 

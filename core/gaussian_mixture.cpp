@@ -170,30 +170,51 @@ Params initial_params(const std::vector<double>& xs, const std::vector<Peak>& pe
   return p;
 }
 
-// out[t] = scale * exp(-(t - c)^2 / (2 sigma^2)) for t in [0, length), without an exp per sample:
-// outwards from the centre, g(t + 1) = g(t) r(t) and r(t + 1) = r(t) q with q = exp(-1/sigma^2),
-// re-anchored with a direct exp every 64 samples (relative error below 1e-12). Returns the range
-// [first, last) outside which the values underflow to 0 (out is not written there).
+// Components are evaluated within 9 sigma of their centre; beyond, exp(-40.5) < 3e-18 of the
+// peak contributes nothing a double sum would keep.
+constexpr double kReach = 9.0;
+
+// out[t] = scale * exp(-(t - c)^2 / (2 sigma^2)) for t in the returned range [first, last), the
+// samples of [0, length) within kReach sigma of c; out is not written elsewhere. No exp per
+// sample: outwards from the centre, g(t + d) = g(t) r(t) and r(t + d) = r(t) q (d = +-1) with
+// q = exp(-1/sigma^2), re-anchored with a direct exp every 64 samples (relative error < 1e-12).
+// Both directions run in one loop, so that their multiplications overlap.
 std::pair<int, int> gaussian_samples(double c, double sigma, double scale, int length,
                                      double* out) {
   const double a = 0.5 / (sigma * sigma);
   const double q = std::exp(-2.0 * a);
   const int mid = std::clamp(static_cast<int>(std::lround(c)), 0, length - 1);
-  std::pair<int, int> range{mid, mid};
-  for (const int dir : {1, -1}) {
-    int t = dir > 0 ? mid : mid - 1;
-    while (t >= 0 && t < length) {
-      const double z = t - c;
-      double g = scale * std::exp(-a * z * z);
-      double r = std::exp(-a * (2.0 * z * dir + 1.0));
-      for (int step = 0; step < 64 && t >= 0 && t < length; ++step, t += dir) {
-        out[t] = g;
-        g *= r;
-        r *= q;
-      }
-      if (g == 0.0) break;  // further out everything underflows
+  const double reach = kReach * sigma;
+  const std::pair<int, int> range{
+      std::clamp(static_cast<int>(std::floor(c - reach)), 0, mid),
+      std::clamp(static_cast<int>(std::ceil(c + reach)) + 1, mid + 1, length)};
+  auto anchor = [&](int t, double dir, double& g, double& r) {
+    const double z = t - c;
+    g = scale * std::exp(-a * z * z);
+    r = std::exp(-a * (2.0 * z * dir + 1.0));
+  };
+  int right = mid;     // next sample to the right (increasing t)
+  int left = mid - 1;  // next sample to the left (decreasing t)
+  while (right < range.second || left >= range.first) {
+    const int nr = std::min(64, range.second - right);
+    const int nl = std::min(64, left - range.first + 1);
+    double gr = 0.0, rr = 0.0, gl = 0.0, rl = 0.0;
+    if (nr > 0) anchor(right, 1.0, gr, rr);
+    if (nl > 0) anchor(left, -1.0, gl, rl);
+    const int both = std::min(nr, nl);
+    int s = 0;
+    for (; s < both; ++s) {
+      out[right + s] = gr;
+      out[left - s] = gl;
+      gr *= rr;
+      rr *= q;
+      gl *= rl;
+      rl *= q;
     }
-    (dir > 0 ? range.second : range.first) = dir > 0 ? std::min(t, length) : std::max(t + 1, 0);
+    for (int k = s; k < nr; ++k, gr *= rr, rr *= q) out[right + k] = gr;
+    for (int k = s; k < nl; ++k, gl *= rl, rl *= q) out[left - k] = gl;
+    right += std::max(nr, 0);
+    left -= std::max(nl, 0);
   }
   return range;
 }
@@ -271,14 +292,31 @@ void maximisation(const Samples& d, const Params& p, const Workspace& ws, const 
   for (int k = 0; k < k_count; ++k) {
     const double* dens = ws.density.data() + static_cast<std::size_t>(k) * n;
     const double c = p.centre[k];
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0;
-    for (int t = ws.ranges[k].first; t < ws.ranges[k].second; ++t) {
+    // Two interleaved sums per moment, to overlap the additions' latency.
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, u0 = 0.0, u1 = 0.0, u2 = 0.0;
+    int t = ws.ranges[k].first;
+    for (; t + 1 < ws.ranges[k].second; t += 2) {
+      const double r = dens[t] * ws.scale[t];
+      const double dt = t - c;
+      s0 += r;
+      s1 += r * dt;
+      s2 += r * dt * dt;
+      const double r2 = dens[t + 1] * ws.scale[t + 1];
+      const double dt2 = dt + 1.0;
+      u0 += r2;
+      u1 += r2 * dt2;
+      u2 += r2 * dt2 * dt2;
+    }
+    if (t < ws.ranges[k].second) {
       const double r = dens[t] * ws.scale[t];
       const double dt = t - c;
       s0 += r;
       s1 += r * dt;
       s2 += r * dt * dt;
     }
+    s0 += u0;
+    s1 += u1;
+    s2 += u2;
     for (const Orphan& o : ws.orphans) {
       if (o.component != k) continue;
       const double dt = o.t - c;
@@ -311,27 +349,97 @@ struct Fit {
   bool converged = false;
 };
 
-Fit run_em(const Samples& d, Params p, const Bounds& bounds, const MixtureOptions& options) {
+// The EM map F: next = M step after the E step of p. Returns sum_t w_t log p(t) of p.
+struct EmMap {
+  const Samples& data;
+  const Bounds& bounds;
   Workspace ws;
-  Params next;
+  int applications = 0;
+  double operator()(const Params& p, Params& next) {
+    const double ll = expectation(data, p, ws);
+    maximisation(data, p, ws, bounds, next);
+    ++applications;
+    return ll;
+  }
+};
+
+// SQUAREM (Varadhan and Roland 2008, scheme S3) extrapolation from p, F(p), F(F(p)), projected
+// back onto valid parameters. Returns false when the step would be plain EM (alpha >= -1).
+bool extrapolate(const Params& p, const Params& p1, const Params& p2, const Samples& d,
+                 const Bounds& bounds, double max_step, Params& out) {
+  double rr = 0.0, vv = 0.0;
+  auto add = [&](const std::vector<double>& a, const std::vector<double>& b,
+                 const std::vector<double>& c) {
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      const double r = b[k] - a[k];
+      const double v = c[k] - 2.0 * b[k] + a[k];
+      rr += r * r;
+      vv += v * v;
+    }
+  };
+  add(p.centre, p1.centre, p2.centre);
+  add(p.sigma, p1.sigma, p2.sigma);
+  add(p.weight, p1.weight, p2.weight);
+  if (!(vv > 0.0)) return false;
+  const double alpha = std::max(-max_step, -std::sqrt(rr / vv));
+  if (!(alpha < -1.0)) return false;
+  out = p;
+  auto step = [&](double a, double b, double c) {
+    return a - 2.0 * alpha * (b - a) + alpha * alpha * (c - 2.0 * b + a);
+  };
+  double total = 0.0;
+  for (int k = 0; k < p.size(); ++k) {
+    out.centre[k] = std::clamp(step(p.centre[k], p1.centre[k], p2.centre[k]), 0.0, d.length - 1.0);
+    out.sigma[k] =
+        std::clamp(step(p.sigma[k], p1.sigma[k], p2.sigma[k]), bounds.sigma_min, bounds.sigma_max);
+    out.weight[k] = std::max(step(p.weight[k], p1.weight[k], p2.weight[k]), 1e-3 * p2.weight[k]);
+    total += out.weight[k];
+  }
+  if (!(total > 0.0)) return false;
+  for (double& w : out.weight) w *= (1.0 - p.background) / total;
+  return true;
+}
+
+bool small_change(double before, double after, const MixtureOptions& o) {
+  return std::abs(after - before) <= o.tolerance * std::max(1.0, std::abs(after));
+}
+
+// EM accelerated by SQUAREM: each cycle takes two EM steps, extrapolates along them (step length
+// bounded, the bound growing after successful steps and shrinking after failed ones) and takes one
+// more EM step from there, keeping the extrapolation only if the log-likelihood did not drop (so
+// the sequence of cycle starts never loses likelihood). Convergence is tested between two
+// consecutive plain EM iterates. `iterations` counts EM steps.
+Fit run_em(const Samples& d, Params p, const Bounds& bounds, const MixtureOptions& options) {
+  EmMap em{d, bounds, {}, 0};
+  Params p1, p2, q, q1;
   Fit fit;
-  double previous = -std::numeric_limits<double>::infinity();
-  for (int it = 1; it <= options.max_iterations; ++it) {
-    const double ll = expectation(d, p, ws);
-    maximisation(d, p, ws, bounds, next);
-    fit.iterations = it;
-    const bool small_change =
-        std::abs(ll - previous) <= options.tolerance * std::max(1.0, std::abs(ll));
-    const bool settled = parameters_settled(p, next);
-    std::swap(p, next);
-    previous = ll;
-    if (small_change || settled) {
+  double max_step = 4.0;   // bound on |alpha|, adapted as steps succeed or fail
+  double ll0 = em(p, p1);  // log-likelihood of p; p1 = F(p)
+  double ll1 = ll0;
+  for (;;) {
+    if (em.applications >= options.max_iterations) break;
+    ll1 = em(p1, p2);  // of p1; p2 = F(p1)
+    if (small_change(ll0, ll1, options) || parameters_settled(p, p1)) {
       fit.converged = true;
       break;
     }
+    if (em.applications >= options.max_iterations) break;
+    double llq = -std::numeric_limits<double>::infinity();
+    if (extrapolate(p, p1, p2, d, bounds, max_step, q)) llq = em(q, q1);
+    if (llq >= ll1) {
+      max_step *= 4.0;  // the step worked: allow longer ones
+    } else {            // no extrapolation, or it lost likelihood: continue from p2
+      max_step = std::max(2.0, max_step / 4.0);
+      q = p2;
+      llq = em(q, q1);
+    }
+    std::swap(p, q);
+    std::swap(p1, q1);
+    ll0 = llq;
   }
-  fit.log_likelihood = d.sample_size * expectation(d, p, ws);
-  fit.params = std::move(p);
+  fit.iterations = em.applications;
+  fit.log_likelihood = d.sample_size * (fit.converged ? ll1 : ll0);
+  fit.params = fit.converged ? std::move(p1) : std::move(p);
   return fit;
 }
 
@@ -341,17 +449,22 @@ double bic(const Fit& fit, const Samples& d) {
   return -2.0 * fit.log_likelihood + free * std::log(d.sample_size);
 }
 
-Bounds bounds_for(const MixtureOptions& o, int k, int length) {
-  Bounds b;
-  b.sigma_min = o.sigma_min;
-  b.sigma_max = o.sigma_max > 0.0 ? o.sigma_max : std::max(o.sigma_min, length / (2.0 * k));
-  return b;
+Bounds bounds_for(const MixtureOptions& o) {
+  return {o.sigma_min, o.sigma_max};
 }
 
 Fit fit_k(const Samples& d, const std::vector<double>& xs, const std::vector<Peak>& peaks, int k,
           double floor_level, const MixtureOptions& o) {
-  const Bounds bounds = bounds_for(o, k, d.length);
-  return run_em(d, initial_params(xs, peaks, k, d, bounds, floor_level), bounds, o);
+  return run_em(d, initial_params(xs, peaks, k, d, bounds_for(o), floor_level), bounds_for(o), o);
+}
+
+// Continues `fit` to the full tolerance (after a search at options.search_tolerance).
+Fit refine(const Samples& d, Fit fit, const MixtureOptions& o) {
+  MixtureOptions rest = o;
+  rest.max_iterations = std::max(1, o.max_iterations - fit.iterations);
+  Fit more = run_em(d, std::move(fit.params), bounds_for(o), rest);
+  more.iterations += fit.iterations;
+  return more;
 }
 
 GaussianMixture to_mixture(const Fit& fit, const Samples& d) {
@@ -382,12 +495,18 @@ std::string validate(std::span<const double> curve, const MixtureOptions& o) {
       return "Gaussian mixture: non-finite value at sample " + std::to_string(t);
   if (o.components < 0 || o.max_components < 0)
     return "Gaussian mixture: the number of components must be >= 0";
+  if (o.components > static_cast<int>(curve.size()))
+    return "Gaussian mixture: more components (" + std::to_string(o.components) + ") than samples";
+  if (!(o.init_smoothing >= 0.0) || !std::isfinite(o.init_smoothing))
+    return "Gaussian mixture: init_smoothing must be finite and >= 0";
   if (!(o.sigma_min > 0.0) || !std::isfinite(o.sigma_min))
     return "Gaussian mixture: sigma_min must be > 0";
-  if (!(o.sigma_max >= 0.0) || (o.sigma_max > 0.0 && o.sigma_max < o.sigma_min))
-    return "Gaussian mixture: sigma_max must be 0 (automatic) or >= sigma_min";
-  if (!(o.tolerance >= 0.0) || o.max_iterations < 1)
-    return "Gaussian mixture: tolerance must be >= 0 and max_iterations >= 1";
+  if (!(o.sigma_max >= o.sigma_min) || !std::isfinite(o.sigma_max))
+    return "Gaussian mixture: sigma_max must be finite and >= sigma_min";
+  if (!(o.tolerance >= 0.0) || !(o.search_tolerance >= 0.0) || o.max_iterations < 1)
+    return "Gaussian mixture: tolerances must be >= 0 and max_iterations >= 1";
+  if (!(o.floor_percentile >= 0.0 && o.floor_percentile <= 1.0))
+    return "Gaussian mixture: floor_percentile must lie in [0, 1]";
   if (!(o.sample_size >= 0.0) || o.patience < 1)
     return "Gaussian mixture: sample_size must be >= 0 and patience >= 1";
   return {};
@@ -424,16 +543,20 @@ Result<GaussianMixture> fit_gaussian_mixture(std::span<const double> curve,
   for (double& v : clamped) v = std::max(v, 0.0);
   const std::vector<double> xs = smooth_gaussian(clamped, options.init_smoothing);
   const std::vector<Peak> peaks = persistent_peaks(xs);
+  const double floor_level =
+      options.floor_percentile > 0.0 ? percentile(xs, options.floor_percentile) : 0.0;
   if (options.components > 0)
-    return to_mixture(fit_k(data, xs, peaks, options.components, options), data);
+    return to_mixture(fit_k(data, xs, peaks, options.components, floor_level, options), data);
 
   const int k_max = automatic_max_components(options, static_cast<int>(peaks.size()), data.length);
   std::vector<MixtureCandidate> candidates;
   Fit best;
   double best_bic = std::numeric_limits<double>::infinity();
   int best_k = 0;
+  MixtureOptions search = options;
+  search.tolerance = std::max(options.tolerance, options.search_tolerance);
   for (int k = 1; k <= k_max && k - best_k <= options.patience; ++k) {
-    Fit fit = fit_k(data, xs, peaks, k, options);
+    Fit fit = fit_k(data, xs, peaks, k, floor_level, search);
     const double score = bic(fit, data);
     candidates.push_back({k, fit.log_likelihood, score, fit.iterations, fit.converged});
     if (score < best_bic) {
@@ -442,7 +565,7 @@ Result<GaussianMixture> fit_gaussian_mixture(std::span<const double> curve,
       best = std::move(fit);
     }
   }
-  GaussianMixture m = to_mixture(best, data);
+  GaussianMixture m = to_mixture(refine(data, std::move(best), options), data);
   m.candidates = std::move(candidates);
   return m;
 }
@@ -468,13 +591,14 @@ std::vector<double> evaluate_mixture(const GaussianMixture& mixture) {
 std::vector<double> smooth_gaussian(std::span<const double> x, double sigma) {
   std::vector<double> out(x.begin(), x.end());
   if (!(sigma > 0.0) || x.empty()) return out;
-  const int radius = static_cast<int>(std::ceil(4.0 * sigma));
+  const int n = static_cast<int>(x.size());
+  // Beyond 4 L every further tap reads an end sample again; cap the radius there.
+  const int radius = static_cast<int>(std::min(std::ceil(4.0 * sigma), 4.0 * n + 4.0));
   std::vector<double> kernel(static_cast<std::size_t>(2 * radius + 1));
   double total = 0.0;
   for (int k = -radius; k <= radius; ++k)
     total += kernel[k + radius] = std::exp(-0.5 * (k / sigma) * (k / sigma));
   for (double& w : kernel) w /= total;
-  const int n = static_cast<int>(x.size());
   for (int t = 0; t < n; ++t) {
     double sum = 0.0;
     for (int k = -radius; k <= radius; ++k)

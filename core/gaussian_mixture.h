@@ -4,11 +4,13 @@
 //
 //     x(t) ≈ b + sum_k A_k exp(-(t - c_k)^2 / (2 sigma_k^2))
 //
-// i.e. the paper's w_i exp(-s_i^2 (t - c_i)^2) with w = A and s^2 = 1 / (2 sigma^2), plus an
-// optional constant floor b. EM fits densities, so the curve, with negative values clamped to 0,
-// is treated as sample weights over t: the normalised curve x(t) / W, W = sum_t x(t), is modelled
-// as the mixture density p(t) = pi_b / L + sum_k pi_k N(t; c_k, sigma_k), where the uniform
-// "background" component absorbs the noise floor and isolated outliers so that no Gaussian has to.
+// i.e. the paper's w_i exp(-s_i^2 (t - c_i)^2) with w = A and s^2 = 1 / (2 sigma^2), plus a
+// constant floor b >= 0. EM fits densities, so the curve, with negative values clamped to 0, is
+// treated as sample weights over t: the normalised curve x(t) / W, W = sum_t x(t), is modelled as
+// the mixture density p(t) = pi_b / L + sum_k pi_k N(t; c_k, sigma_k). The floor's weight pi_b is
+// not fitted but fixed from a low percentile of the smoothed curve: it absorbs the level that
+// real speed curves never drop below and the rectified noise between movements, so that no
+// Gaussian has to, without letting a fitted uniform component explain moderate bumps away.
 // Amplitudes follow from the mixing weights: A_k = W pi_k / (sigma_k sqrt(2 pi)), b = W pi_b / L.
 //
 // The fit is deterministic (bit-identical for identical input and options). Components near the
@@ -39,16 +41,24 @@ struct MixtureOptions {
   // plus 3, at most L / (4 sigma_min) and 100.
   int max_components = 0;
   // Bounds on every sigma, in samples, so that one wide component cannot swallow narrow ones.
-  // sigma_max = 0 means L / (2K). Requires 0 < sigma_min, and sigma_min <= sigma_max when given.
+  // The bounds do not depend on K, so that the BIC compares every K under the same model and the
+  // number of components grows with the length of the curve. The default upper bound suits
+  // 120 Hz capture: 40 samples is a bell 94 samples wide at half height, about 0.6 s of frames
+  // along a warping path (1.2-1.6 path samples per frame); scale it with the frame rate.
+  // Requires 0 < sigma_min <= sigma_max.
   double sigma_min = 2.0;
-  double sigma_max = 0.0;
-  // Add the uniform background component (floor b).
-  bool background = true;
+  double sigma_max = 40.0;
+  // The floor b is this percentile (0..1) of the smoothed curve (at most half of the mass);
+  // 0 = no floor.
+  double floor_percentile = 0.05;
   // EM stops when the log-likelihood changes by less than tolerance * |log-likelihood| between
   // two iterations, or when no centre or sigma moves by more than 1e-9 samples and no weight by
   // more than 1e-12; otherwise after max_iterations (converged = false).
   double tolerance = 1e-10;
   int max_iterations = 10000;
+  // The automatic choice compares the K with this (looser) tolerance, then continues the chosen
+  // fit to `tolerance`.
+  double search_tolerance = 1e-7;
   // Gaussian smoothing (sigma in samples) of the curve before its peaks are located.
   double init_smoothing = 2.0;
   // n of the BIC; 0 = L (the curve read as a histogram of L samples).
@@ -69,15 +79,15 @@ struct MixtureCandidate {
 // A fitted mixture.
 struct GaussianMixture {
   std::vector<GaussianComponent> components;  // sorted by centre
-  double background_weight = 0.0;             // pi_b (0 without background)
+  double background_weight = 0.0;             // pi_b (0 without a floor)
   double background_level = 0.0;              // b, curve units
   int length = 0;                             // L
   double mass = 0.0;                          // W = sum of the clamped curve
   // n * sum_t (x(t) / W) log p(t), with n the BIC sample size; 0 for a zero curve.
   double log_likelihood = 0.0;
-  double bic = 0.0;  // -2 log_likelihood + (3K - 1 + background) log n
-  int iterations = 0;
-  bool converged = true;
+  double bic = 0.0;       // -2 log_likelihood + (3K - 1) log n
+  int iterations = 0;     // EM steps of this fit (automatic K: including its search run)
+  bool converged = true;  // false when max_iterations stopped EM
   std::vector<MixtureCandidate> candidates;  // automatic choice: every K tried, in order
 };
 
@@ -87,10 +97,17 @@ struct GaussianMixture {
 // persistence (height above the saddle where they merge with a higher peak); K components start
 // at the K most persistent peaks (further ones, if K exceeds the peaks, at the midpoints of the
 // widest gaps), with sigma from the half-height width and weights from the peak heights.
-// EM then runs to convergence with sigma clamped to [sigma_min, sigma_max] in every M step.
+// EM then runs to convergence with sigma clamped to [sigma_min, sigma_max] in every M step,
+// accelerated by SQUAREM extrapolation (kept only when it does not lose likelihood); each
+// component is evaluated within 9 sigma of its centre (beyond, it is below 3e-18 of its peak).
+//
 // Automatic K: K = 1, 2, ... are fitted in turn and the one with the lowest BIC is kept (ties:
 // the smaller K); the search stops after `patience` K without improvement or at max_components.
-// A zero curve gives no components. Errors: empty or non-finite curve, invalid options.
+// Why the BIC with fixed sigma bounds: counting peaks depends on the smoothing (4 to 49 on the
+// same 10 s of salsa), whereas this choice gives 13 to 17 there for pre-smoothings of 0 to 4
+// samples, recovers the true K of synthetic sums of bumps and keeps it under added noise.
+// A zero curve gives no components. Errors: empty or non-finite curve, invalid options, more
+// components than samples.
 Result<GaussianMixture> fit_gaussian_mixture(std::span<const double> curve,
                                              const MixtureOptions& options = {});
 
@@ -104,8 +121,8 @@ std::vector<double> evaluate_component(const GaussianComponent& component, int l
 std::vector<double> evaluate_mixture(const GaussianMixture& mixture);
 
 // Gaussian smoothing of `x` with standard deviation `sigma` samples: a normalised kernel of
-// radius ceil(4 sigma), samples beyond the ends replaced by the end samples (edge-clamped).
-// sigma <= 0 returns a copy. Same length as x.
+// radius ceil(4 sigma) (at most 4 L + 4), samples beyond the ends replaced by the end samples
+// (edge-clamped). sigma <= 0 (or NaN) returns a copy. Same length as x.
 std::vector<double> smooth_gaussian(std::span<const double> x, double sigma);
 
 }  // namespace kosei

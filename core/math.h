@@ -41,10 +41,12 @@ inline Quat quat_axis_angle(Axis a, double angle) {
 
 inline double quat_dot(const Quat& a, const Quat& b) { return a.coeffs().dot(b.coeffs()); }
 
-// The angle (radians, in [0, pi]) of the rotation taking a to b, independent of sign.
+// The angle (radians, in [0, pi]) of the rotation taking a to b, independent of sign. Computed
+// from the relative rotation with atan2, accurate to rounding even for tiny angles (acos of the
+// dot product would lose half the digits there).
 inline double quat_angle_between(const Quat& a, const Quat& b) {
-  const double d = std::min(1.0, std::abs(quat_dot(a, b)));
-  return 2.0 * std::acos(d);
+  const Quat r = a.conjugate() * b;
+  return 2.0 * std::atan2(r.vec().norm(), std::abs(r.w()));
 }
 
 // Returns q or -q, whichever lies on the same hemisphere as `reference` (dot >= 0).

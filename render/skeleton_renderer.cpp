@@ -111,51 +111,77 @@ void append_body_shadow(std::vector<MeshInstance>& out, const SkeletonPose& pose
 
 }  // namespace
 
-SkeletonPose make_skeleton_pose(const Skeleton& skeleton, std::span<const Transform> world,
-                                double scale, const glm::vec3& offset, const SkeletonStyle& style) {
-  SkeletonPose pose;
-  pose.colour = style.colour;
-  const float thickness = style.thickness;
-  const int n = skeleton.joint_count();
-  const auto place = [&](const Vec3& p) { return to_glm(p * scale) + offset; };
-  std::vector<float> joint_radius(static_cast<size_t>(n), 0.0f);
-  const auto add_bone = [&](int joint, const glm::vec3& from, const glm::vec3& to) {
+namespace {
+
+// Joint positions and End Site tips (the joint itself where there is none) in display space.
+struct PlacedSkeleton {
+  std::vector<glm::vec3> joints;
+  std::vector<glm::vec3> tips;
+};
+
+PlacedSkeleton place_skeleton(const Skeleton& skeleton, std::span<const Transform> world,
+                              const glm::mat4& placement) {
+  const auto place = [&](const Vec3& p) {
+    return glm::vec3(placement * glm::vec4(to_glm(p), 1.0f));
+  };
+  PlacedSkeleton out;
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    out.joints.push_back(place(world[j].translation));
+    const auto& site = skeleton.end_sites[j];
+    out.tips.push_back(site ? place(world[j].translation + world[j].rotation * *site)
+                            : out.joints.back());
+  }
+  return out;
+}
+
+// Bones between parents and children, and from joints to their End Sites (except the head's);
+// `joint_radius` receives the sphere radius each joint needs to round off its bones.
+void add_bones(const Skeleton& skeleton, const PlacedSkeleton& placed, const SkeletonStyle& style,
+               SkeletonPose& pose, std::vector<float>& joint_radius) {
+  const auto add = [&](int from_joint, int to_joint, const glm::vec3& from, const glm::vec3& to) {
     const float length = glm::length(to - from);
     if (length < kMinBoneLength) return;
-    const float r = bone_radius(length, thickness);
+    const float r = bone_radius(length, style.thickness);
     pose.bones.push_back({from, to, r});
-    joint_radius[joint] = std::max(joint_radius[joint], 0.6f * r);
+    joint_radius[from_joint] = std::max(joint_radius[from_joint], 0.6f * r);
+    if (to_joint >= 0) joint_radius[to_joint] = std::max(joint_radius[to_joint], 0.35f * r);
   };
-  for (int j = 1; j < n; ++j) {
+  for (int j = 1; j < skeleton.joint_count(); ++j) {
     const int p = skeleton.parents[j];
-    if (p < 0 || is_placement_bone(skeleton, j)) continue;
-    add_bone(p, place(world[p].translation), place(world[j].translation));
-    joint_radius[j] = std::max(
-        joint_radius[j],
-        0.35f * bone_radius(glm::length(place(world[j].translation) - place(world[p].translation)),
-                            thickness));
+    if (p >= 0 && !is_placement_bone(skeleton, j)) add(p, j, placed.joints[p], placed.joints[j]);
   }
-  for (int j = 0; j < n; ++j) {
-    const auto& site = skeleton.end_sites[j];
-    if (!site || j == style.head_joint) continue;
-    const Vec3 tip = world[j].translation + world[j].rotation * *site;
-    add_bone(j, place(world[j].translation), place(tip));
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    if (skeleton.end_sites[j] && j != style.head_joint)
+      add(j, -1, placed.joints[j], placed.tips[j]);
   }
-  for (int j = 0; j < n; ++j)
-    if (joint_radius[j] > 0.0f)
-      pose.joints.emplace_back(place(world[j].translation), joint_radius[j]);
-  if (style.head_joint >= 0 && style.head_joint < n) {
-    const int h = style.head_joint;
-    const glm::vec3 joint = place(world[h].translation);
-    const auto& site = skeleton.end_sites[h];
-    const glm::vec3 tip = site ? place(world[h].translation + world[h].rotation * *site) : joint;
-    const int parent = skeleton.parents[h];
-    const glm::vec3 from_parent =
-        parent >= 0 ? joint - place(world[parent].translation) : glm::vec3(0);
-    const glm::vec3 up =
-        glm::length(from_parent) > 1e-6f ? glm::normalize(from_parent) : glm::vec3(0, 1, 0);
-    pose.joints.push_back(head_sphere(joint, site ? &tip : nullptr, up, thickness));
-  }
+}
+
+// The head sphere of `style.head_joint`, oriented by the neck when the head has no End Site.
+glm::vec4 head_of(const Skeleton& skeleton, const PlacedSkeleton& placed,
+                  const SkeletonStyle& style) {
+  const int h = style.head_joint;
+  const glm::vec3& joint = placed.joints[h];
+  const int parent = skeleton.parents[h];
+  const glm::vec3 from_parent = parent >= 0 ? joint - placed.joints[parent] : glm::vec3(0.0f);
+  const glm::vec3 up =
+      glm::length(from_parent) > 1e-6f ? glm::normalize(from_parent) : glm::vec3(0, 1, 0);
+  const bool has_tip = skeleton.end_sites[h].has_value();
+  return head_sphere(joint, has_tip ? &placed.tips[h] : nullptr, up, style.thickness);
+}
+
+}  // namespace
+
+SkeletonPose make_skeleton_pose(const Skeleton& skeleton, std::span<const Transform> world,
+                                const glm::mat4& placement, const SkeletonStyle& style) {
+  SkeletonPose pose;
+  pose.colour = style.colour;
+  const PlacedSkeleton placed = place_skeleton(skeleton, world, placement);
+  std::vector<float> joint_radius(placed.joints.size(), 0.0f);
+  add_bones(skeleton, placed, style, pose, joint_radius);
+  for (size_t j = 0; j < placed.joints.size(); ++j)
+    if (joint_radius[j] > 0.0f) pose.joints.emplace_back(placed.joints[j], joint_radius[j]);
+  if (style.head_joint >= 0 && style.head_joint < skeleton.joint_count())
+    pose.joints.push_back(head_of(skeleton, placed, style));
   return pose;
 }
 

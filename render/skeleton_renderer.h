@@ -38,13 +38,14 @@ struct SkeletonStyle {
 };
 
 // Builds the pose of `skeleton` from its world transforms (`world.size()` == joint_count, from
-// world_transforms()), mapped to display space as p * scale + offset. Long bones get the full
+// world_transforms()), mapped to display space by `placement` (a similarity: uniform scale,
+// rotation, translation; e.g. file units to metres and a performer's lane). Long bones get the full
 // thickness; short ones (spine segments, fingers) get thinner with their length. The head joint's
 // bone to its End Site becomes a sphere around that segment (or one above the joint when it has
 // no End Site). A bone from the root joint to a child whose translation is animated is skipped:
 // it is a placement (e.g. Bandai's joint_Root at the origin holding the moving Hips), not a limb.
 SkeletonPose make_skeleton_pose(const Skeleton& skeleton, std::span<const Transform> world,
-                                double scale, const glm::vec3& offset, const SkeletonStyle& style);
+                                const glm::mat4& placement, const SkeletonStyle& style);
 
 // Light and material settings shared by every skeleton in a frame.
 struct SkeletonLighting {

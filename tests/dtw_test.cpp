@@ -144,6 +144,8 @@ TEST(Dtw, RefusesInvalidInput) {
   o = {};
   o.band = -2;
   EXPECT_FALSE(dtw_align(feature_view(a, 1), feature_view(a, 1), o).ok());
+  const std::vector<double> huge = {0.0, 1e200, 2.0, 3.0};  // its squares would overflow
+  EXPECT_FALSE(dtw_align(feature_view(a, 1), feature_view(huge, 1)).ok());
   const Result<DtwResult> bad = dtw_align(feature_view(nan, 1), feature_view(a, 1));
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().what().find("non-finite"), std::string::npos);

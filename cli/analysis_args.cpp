@@ -1,0 +1,110 @@
+#include "cli/analysis_args.h"
+
+#include "core/motion_io.h"
+
+namespace kosei::cli {
+
+const char* const kAnalysisUsage =
+    "analysis options:\n"
+    "  --mirror K             mirror performer K (counting from 0) left/right; repeatable\n"
+    "  --reference K          reference performer (default 0)\n"
+    "  --reference-skeleton F normalise link lengths to the skeleton of file F\n"
+    "  --effector E           left_hand (default), right_hand, left_foot, right_foot or all\n"
+    "  --per-part             segment each limb from its own end effector\n"
+    "  --alpha X              DTW discount on the diagonal, 0..1 (default 0.5; 0 = classic DTW)\n"
+    "  --beta Y               DTW time tolerance, >= 0 (default 44.4: 15% of the length)\n"
+    "  --band N               DTW band half-width in frames (0 = full, default automatic)\n"
+    "  --segments auto|N      number of Gaussians (default auto)\n"
+    "  --smoothing S          velocity smoothing in seconds (default 0.0167)\n";
+
+void add_analysis_args(ArgSpec& spec) {
+  for (const char* o : {"--mirror", "--reference", "--reference-skeleton", "--effector", "--alpha",
+                        "--beta", "--band", "--segments", "--smoothing"})
+    spec.value_options.insert(o);
+  spec.flags.insert("--per-part");
+}
+
+namespace {
+
+bool read_number(const Args& args, const std::string& name, double& out, std::string& error) {
+  auto v = args.value(name);
+  if (!v) return true;
+  auto d = parse_double(*v);
+  if (!d) {
+    error = name + " needs a number, got '" + *v + "'";
+    return false;
+  }
+  out = *d;
+  return true;
+}
+
+bool read_effector(const Args& args, AnalysisOptions& o, std::string& error) {
+  auto e = args.value("--effector");
+  if (!e) return true;
+  if (*e == "all") {
+    o.effectors = {kLimbParts.begin(), kLimbParts.end()};
+    return true;
+  }
+  BodyPart part{};
+  if (!parse_body_part(*e, part) ||
+      std::find(kLimbParts.begin(), kLimbParts.end(), part) == kLimbParts.end()) {
+    error = "--effector must be left_hand, right_hand, left_foot, right_foot or all, got '" + *e + "'";
+    return false;
+  }
+  o.effectors = {part};
+  return true;
+}
+
+bool read_index(const std::string& name, const std::string& value, int count, int& out,
+                std::string& error) {
+  auto k = parse_int(value);
+  if (!k || *k < 0 || *k >= count) {
+    error = name + " needs a performer index from 0 to " + std::to_string(count - 1) + ", got '" +
+            value + "'";
+    return false;
+  }
+  out = *k;
+  return true;
+}
+
+}  // namespace
+
+std::optional<AnalysisOptions> analysis_options(const Args& args, int count, std::string& error) {
+  AnalysisOptions o;
+  if (auto it = args.values.find("--mirror"); it != args.values.end())
+    for (const std::string& v : it->second) {
+      int k = 0;
+      if (!read_index("--mirror", v, count, k, error)) return std::nullopt;
+      o.mirrored.push_back(k);
+    }
+  if (auto v = args.value("--reference"))
+    if (!read_index("--reference", *v, count, o.reference, error)) return std::nullopt;
+  if (auto f = args.value("--reference-skeleton")) {
+    Result<Motion> m = load_motion(*f);
+    if (!m) {
+      error = m.error().what();
+      return std::nullopt;
+    }
+    o.reference_skeleton = m->skeleton;
+  }
+  if (!read_effector(args, o, error)) return std::nullopt;
+  o.per_part = args.flags.count("--per-part") > 0;
+  double band = -1;
+  if (!read_number(args, "--alpha", o.dtw.alpha, error) ||
+      !read_number(args, "--beta", o.dtw.beta, error) ||
+      !read_number(args, "--band", band, error) ||
+      !read_number(args, "--smoothing", o.velocity.smoothing_s, error))
+    return std::nullopt;
+  o.dtw.band = static_cast<int>(band);
+  if (auto s = args.value("--segments"); s && *s != "auto") {
+    auto n = parse_int(*s);
+    if (!n || *n < 1) {
+      error = "--segments needs 'auto' or a number of Gaussians >= 1, got '" + *s + "'";
+      return std::nullopt;
+    }
+    o.mixture.components = *n;
+  }
+  return o;
+}
+
+}  // namespace kosei::cli

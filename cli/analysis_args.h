@@ -1,0 +1,23 @@
+// Analysis options shared by `analyze` and `blend`: parsed from the command line into
+// AnalysisOptions, with usage errors as messages.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/args.h"
+#include "core/analysis.h"
+
+namespace kosei::cli {
+
+// The options `analyze` and `blend` understand (merged into a command's own ArgSpec).
+void add_analysis_args(ArgSpec& spec);
+// Reads them from `args`; on error returns nullopt and sets `error`. `count` is the number of
+// performers (for range checks of --mirror and --reference).
+std::optional<AnalysisOptions> analysis_options(const Args& args, int count, std::string& error);
+
+// Help text for the options above.
+extern const char* const kAnalysisUsage;
+
+}  // namespace kosei::cli

@@ -1,0 +1,312 @@
+#include "core/analysis.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/floor_alignment.h"
+#include "core/link_normalisation.h"
+#include "core/mirror.h"
+#include "core/timebase.h"
+
+namespace kosei {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Records the time of consecutive stages.
+class StageClock {
+ public:
+  explicit StageClock(std::vector<StageTiming>& out) : out_(out), start_(Clock::now()), last_(start_) {}
+  void lap(const std::string& stage) {
+    const auto now = Clock::now();
+    out_.push_back({stage, std::chrono::duration<double, std::milli>(now - last_).count()});
+    last_ = now;
+  }
+  void total() {
+    out_.push_back({"total", std::chrono::duration<double, std::milli>(Clock::now() - start_).count()});
+  }
+
+ private:
+  std::vector<StageTiming>& out_;
+  Clock::time_point start_, last_;
+};
+
+Error performer_error(const NamedMotion& p, const std::string& message) {
+  return Error{p.name, 0, message};
+}
+
+// Checks the options against the number of performers.
+Status validate_options(int count, const AnalysisOptions& o) {
+  if (count < 2) return Error{"", 0, "analysis needs at least two performances"};
+  if (o.reference < 0 || o.reference >= count)
+    return Error{"", 0, "reference performer " + std::to_string(o.reference) + " does not exist"};
+  for (int k : o.mirrored)
+    if (k < 0 || k >= count)
+      return Error{"", 0, "cannot mirror performer " + std::to_string(k) + ": there are " +
+                              std::to_string(count) + " performers (counting from 0)"};
+  if (o.effectors.empty() && !o.per_part) return Error{"", 0, "no end effector chosen"};
+  if (!(o.dtw.alpha >= 0.0 && o.dtw.alpha <= 1.0))
+    return Error{"", 0, "alpha must lie in [0, 1]"};
+  if (!(o.dtw.beta >= 0.0) || !std::isfinite(o.dtw.beta))
+    return Error{"", 0, "beta must be a finite number >= 0"};
+  if (o.mixture.components < 0) return Error{"", 0, "number of segments must be >= 0"};
+  return Ok{};
+}
+
+bool is_mirrored(const AnalysisOptions& o, int k) {
+  return std::find(o.mirrored.begin(), o.mirrored.end(), k) != o.mirrored.end();
+}
+
+// Mirrors (if asked) and resamples one performer; fills name, source figures, map.
+Result<PerformerAnalysis> load_performer(NamedMotion& input, bool mirror, double fps) {
+  PerformerAnalysis p;
+  p.name = input.name;
+  p.source_frames = input.motion.frame_count;
+  p.source_fps = input.motion.fps();
+  p.mirrored = mirror;
+  if (std::string bad = validate_motion(input.motion); !bad.empty())
+    return performer_error(input, bad);
+  if (input.motion.frame_count < 2) return performer_error(input, "needs at least two frames");
+  BodyMap map = find_body_map(input.motion.skeleton);
+  if (!map.complete())
+    return performer_error(input, "cannot find the waist, both hands and both feet in the skeleton");
+  Motion m = mirror ? mirror_motion(input.motion, map) : std::move(input.motion);
+  if (std::abs(m.fps() - fps) > 1e-9 * fps) m = resample(m, fps);
+  p.motion = std::move(m);
+  p.map = std::move(map);
+  return p;
+}
+
+// Stage 1: every performer mirrored, resampled, normalised and placed on the floor.
+Result<std::vector<PerformerAnalysis>> prepare(std::vector<NamedMotion>& inputs,
+                                               const AnalysisOptions& o) {
+  const double fps = inputs[o.reference].motion.fps();
+  std::vector<PerformerAnalysis> out;
+  for (size_t k = 0; k < inputs.size(); ++k) {
+    auto p = load_performer(inputs[k], is_mirrored(o, static_cast<int>(k)), fps);
+    if (!p) return p.error();
+    out.push_back(std::move(p.value()));
+  }
+  const Skeleton reference =
+      o.reference_skeleton ? *o.reference_skeleton : out[o.reference].motion.skeleton;
+  const BodyMap reference_map = find_body_map(reference);
+  for (PerformerAnalysis& p : out) {
+    auto normalised = normalise_link_lengths(p.motion, p.map, reference, reference_map);
+    if (!normalised) return Error{p.name, 0, normalised.error().what()};
+    p.motion = std::move(normalised.value());
+  }
+  const FloorPlacement target =
+      start_placement(out[o.reference].motion, out[o.reference].map, o.placement_window_s);
+  for (PerformerAnalysis& p : out)
+    p.motion = align_start_on(p.motion, p.map, target, o.placement_window_s);
+  return out;
+}
+
+std::vector<BodyPart> alignment_effectors(const AnalysisOptions& o) {
+  if (o.per_part) return {kLimbParts.begin(), kLimbParts.end()};
+  return o.effectors;
+}
+
+// The mixture options scaled from 120 Hz to the analysis rate.
+MixtureOptions scaled_mixture(const MixtureOptions& m, double fps) {
+  MixtureOptions out = m;
+  const double scale = fps / 120.0;
+  out.sigma_min = std::max(0.5, m.sigma_min * scale);
+  out.sigma_max = std::max(out.sigma_min, m.sigma_max * scale);
+  return out;
+}
+
+// Summed speed along the timeline: sum over performers of their speed at their frame.
+std::vector<double> timeline_speed(const Timeline& t,
+                                   const std::vector<std::vector<double>>& speeds) {
+  std::vector<double> out(t.length(), 0.0);
+  for (int s = 0; s < t.length(); ++s)
+    for (int k = 0; k < t.performers; ++k) out[s] += speeds[k][t.frame(s, k)];
+  return out;
+}
+
+Result<TimelineSegmentation> segment_timeline(const Timeline& timeline,
+                                              const std::vector<std::vector<double>>& speeds,
+                                              std::vector<BodyPart> effectors,
+                                              const std::vector<int>& frame_counts,
+                                              const AnalysisOptions& o, double fps) {
+  TimelineSegmentation seg;
+  seg.effectors = std::move(effectors);
+  seg.speed_curve = timeline_speed(timeline, speeds);
+  auto mixture = fit_gaussian_mixture(seg.speed_curve, scaled_mixture(o.mixture, fps));
+  if (!mixture) return mixture.error();
+  seg.mixture = std::move(mixture.value());
+  seg.boundaries = segment_by_mixture(seg.mixture, o.segmentation);
+  seg.performer_frames = boundary_frames(timeline, seg.boundaries, frame_counts);
+  return seg;
+}
+
+// Speeds of one effector set for every performer.
+std::vector<std::vector<double>> performer_speeds(const std::vector<PerformerAnalysis>& ps,
+                                                  const std::vector<BodyPart>& effectors,
+                                                  const VelocityOptions& v) {
+  std::vector<std::vector<double>> out;
+  for (const PerformerAnalysis& p : ps)
+    out.push_back(normalised_effector_speed(p.motion, p.map, effectors, v));
+  return out;
+}
+
+// The largest angle between the motion's rotations and the recomposed ones, and the largest root
+// position difference.
+std::pair<double, double> reconstruction_error(const Motion& m, const Decomposition& d) {
+  const Motion back = recompose(m, d);
+  double angle = 0.0, root = 0.0;
+  for (size_t i = 0; i < m.rotations.size(); ++i)
+    angle = std::max(angle, quat_angle_between(m.rotations[i], back.rotations[i]));
+  for (int f = 0; f < m.frame_count; ++f)
+    root = std::max(root, (m.root_positions[f] - back.root_positions[f]).norm());
+  return {angle, root};
+}
+
+Status decompose_performer(PerformerAnalysis& p) {
+  const JointBoundaries boundaries =
+      part_boundaries(p.motion.skeleton, p.map, p.part_segment_frames);
+  auto d = decompose(p.motion, p.map, boundaries);
+  if (!d) return Error{p.name, 0, d.error().what()};
+  p.decomposition = std::move(d.value());
+  const auto [angle, root] = reconstruction_error(p.motion, p.decomposition);
+  p.max_reconstruction_error_rad = angle;
+  p.max_root_reconstruction_error = root;
+  return Ok{};
+}
+
+}  // namespace
+
+Timeline merge_paths(const std::vector<std::vector<DtwStep>>& paths, int reference,
+                     int reference_frames) {
+  const int k_count = static_cast<int>(paths.size());
+  // runs[k][i]: the frames of performer k matched with reference frame i, in path order.
+  std::vector<std::vector<std::vector<int>>> runs(k_count);
+  for (int k = 0; k < k_count; ++k) {
+    if (k == reference) continue;
+    runs[k].resize(reference_frames);
+    for (const DtwStep& s : paths[k]) runs[k][s.i].push_back(s.j);
+  }
+  Timeline t;
+  t.performers = k_count;
+  for (int i = 0; i < reference_frames; ++i) {
+    size_t len = 1;
+    for (int k = 0; k < k_count; ++k)
+      if (k != reference) len = std::max(len, runs[k][i].size());
+    for (size_t step = 0; step < len; ++step)
+      for (int k = 0; k < k_count; ++k) {
+        if (k == reference) {
+          t.frames.push_back(i);
+        } else {
+          const auto& r = runs[k][i];
+          t.frames.push_back(r.empty() ? 0 : r[std::min(step, r.size() - 1)]);
+        }
+      }
+  }
+  return t;
+}
+
+std::vector<std::vector<int>> boundary_frames(const Timeline& timeline,
+                                              const SegmentBoundaries& boundaries,
+                                              const std::vector<int>& frame_counts) {
+  std::vector<std::vector<int>> out(timeline.performers);
+  const int last_step = timeline.length() - 1;
+  for (int k = 0; k < timeline.performers; ++k) {
+    const int last = frame_counts[k] - 1;
+    std::vector<int>& f = out[k];
+    f.push_back(0);
+    for (double pos : boundaries.position) {
+      const double p = std::clamp(pos, 0.0, static_cast<double>(last_step));
+      const int s0 = static_cast<int>(std::floor(p));
+      const int s1 = std::min(s0 + 1, last_step);
+      const double w = p - s0;
+      const double frame = (1.0 - w) * timeline.frame(s0, k) + w * timeline.frame(s1, k);
+      const int rounded = static_cast<int>(std::lround(frame));
+      if (rounded > f.back() && rounded < last) f.push_back(rounded);
+    }
+    if (last > 0) f.push_back(last);
+  }
+  return out;
+}
+
+Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions& o) {
+  const int k_count = static_cast<int>(inputs.size());
+  if (Status s = validate_options(k_count, o); !s) return s.error();
+  Analysis a;
+  a.reference = o.reference;
+  StageClock clock(a.timings);
+
+  auto prepared = prepare(inputs, o);
+  if (!prepared) return prepared.error();
+  a.performers = std::move(prepared.value());
+  a.fps = a.performers[o.reference].motion.fps();
+  clock.lap("prepare");
+
+  const std::vector<BodyPart> effectors = alignment_effectors(o);
+  for (PerformerAnalysis& p : a.performers) {
+    if (Status s = validate_effectors(p.motion, p.map, effectors, o.velocity); !s)
+      return Error{p.name, 0, s.error().what()};
+    p.velocities = effector_velocities(p.motion, p.map, effectors, o.velocity);
+  }
+  clock.lap("velocities");
+
+  a.alignments.resize(k_count);
+  std::vector<std::vector<DtwStep>> paths(k_count);
+  const auto& ref = a.performers[o.reference].velocities;
+  const int dims = 3 * static_cast<int>(effectors.size());
+  for (int k = 0; k < k_count; ++k) {
+    if (k == o.reference) continue;
+    auto r = dtw_align(feature_view(ref.features, dims),
+                       feature_view(a.performers[k].velocities.features, dims), o.dtw);
+    if (!r) return Error{a.performers[k].name, 0, r.error().what()};
+    if (r->touched_band_edge)
+      a.warnings.push_back(a.performers[k].name +
+                           ": the alignment path touches the edge of its DTW band (band " +
+                           std::to_string(r->band) + " frames); the alignment may not be optimal");
+    paths[k] = r->path;
+    a.alignments[k] = std::move(r.value());
+  }
+  clock.lap("dtw");
+
+  a.timeline = merge_paths(paths, o.reference, a.performers[o.reference].motion.frame_count);
+  std::vector<int> frame_counts;
+  std::vector<std::vector<double>> speeds;
+  for (const PerformerAnalysis& p : a.performers) {
+    frame_counts.push_back(p.motion.frame_count);
+    speeds.push_back(p.velocities.speed);
+  }
+  auto body = segment_timeline(a.timeline, speeds, effectors, frame_counts, o, a.fps);
+  if (!body) return body.error();
+  a.body = std::move(body.value());
+  for (int k = 0; k < k_count; ++k) {
+    a.performers[k].segment_frames = a.body.performer_frames[k];
+    a.performers[k].part_segment_frames.fill(a.body.performer_frames[k]);
+  }
+  if (o.per_part) {
+    for (BodyPart part : kLimbParts) {
+      auto limb = segment_timeline(a.timeline, performer_speeds(a.performers, {part}, o.velocity),
+                                   {part}, frame_counts, o, a.fps);
+      if (!limb) return limb.error();
+      for (int k = 0; k < k_count; ++k)
+        a.performers[k].part_segment_frames[static_cast<int>(part)] = limb->performer_frames[k];
+      a.limbs.push_back(std::move(limb.value()));
+    }
+  }
+  clock.lap("segmentation");
+
+  a.baseline = segment_by_speed_minima(a.performers[o.reference].velocities.speed, o.baseline);
+  clock.lap("baseline");
+
+  for (PerformerAnalysis& p : a.performers) {
+    if (Status s = decompose_performer(p); !s) return s.error();
+    a.max_reconstruction_error_rad =
+        std::max(a.max_reconstruction_error_rad, p.max_reconstruction_error_rad);
+  }
+  clock.lap("decomposition");
+  clock.total();
+  return a;
+}
+
+}  // namespace kosei

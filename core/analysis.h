@@ -1,0 +1,143 @@
+// The paper's analysis (section 4.2, NOTES "Analysis" 1-5) from K >= 2 performances of one dance
+// to a common segmentation, every performer's own stop times, and each performer's basic motion
+// and style. One job: explicit inputs and options in, an Analysis out; the app, the CLI and the
+// tests all call analyze().
+//
+// Stages, in order:
+//  1. prepare: mirror the performers asked for, resample to the reference's frame rate, normalise
+//     link lengths to the reference skeleton, align every start placement on the floor onto the
+//     reference's;
+//  2. velocities: body-centred end-effector velocities, normalised per performer;
+//  3. align: DTW of every performer against the reference;
+//  4. timeline: the warping paths merged into one common timeline (for K = 2 exactly the path);
+//  5. segment: the summed speed along the timeline, a Gaussian mixture fitted by EM, boundaries
+//     where neighbouring Gaussians meet, mapped back to every performer's frames (per body part
+//     too, in per-part mode); the speed-minima baseline on the reference for comparison;
+//  6. decompose: basic motion and style of every performer at its own stop times.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/body_map.h"
+#include "core/decomposition.h"
+#include "core/dtw.h"
+#include "core/effector_velocity.h"
+#include "core/gaussian_mixture.h"
+#include "core/motion.h"
+#include "core/result.h"
+#include "core/segmentation.h"
+
+namespace kosei {
+
+// One input performance and the name it is reported under (normally its file path).
+struct NamedMotion {
+  std::string name;
+  Motion motion;
+};
+
+// The limbs segmented separately in per-part mode, in this order.
+inline constexpr std::array<BodyPart, 4> kLimbParts = {BodyPart::LeftHand, BodyPart::RightHand,
+                                                       BodyPart::LeftFoot, BodyPart::RightFoot};
+
+struct AnalysisOptions {
+  int reference = 0;               // index of the reference performer
+  std::vector<int> mirrored;       // performers mirrored left/right before anything else
+  // Normalise link lengths to this skeleton (joints matched by name) instead of the reference
+  // performer's own.
+  std::optional<Skeleton> reference_skeleton;
+  // End effectors whose velocities align and segment the performances (the paper: left hand).
+  std::vector<BodyPart> effectors = {BodyPart::LeftHand};
+  // Per-part mode: align on all four limbs, and segment each limb from its own end effector
+  // (the torso and root use the segmentation of all four together).
+  bool per_part = false;
+  VelocityOptions velocity;
+  DtwOptions dtw;
+  // sigma_min / sigma_max are given for 120 Hz and scaled to the analysis frame rate.
+  MixtureOptions mixture;
+  MixtureSegmentOptions segmentation;
+  SpeedMinimaOptions baseline;
+  double placement_window_s = 0.5;  // start placement window for floor alignment
+};
+
+// One performer after analysis.
+struct PerformerAnalysis {
+  std::string name;
+  int source_frames = 0;     // as loaded
+  double source_fps = 0.0;   // as loaded
+  bool mirrored = false;
+  Motion motion;             // prepared: mirrored, resampled, normalised, placed on the floor
+  BodyMap map;
+  EffectorVelocities velocities;  // of the alignment effectors
+  // Stop frames of the whole body (the main segmentation), strictly increasing, 0 first and
+  // motion.frame_count - 1 last.
+  std::vector<int> segment_frames;
+  // Per-part mode: stop frames of each limb (kLimbParts); waist, chest and head hold the whole
+  // body's. Outside per-part mode every entry equals segment_frames.
+  std::array<std::vector<int>, kBodyPartCount> part_segment_frames;
+  Decomposition decomposition;
+  double max_reconstruction_error_rad = 0.0;  // basic (+) style against the prepared motion
+  double max_root_reconstruction_error = 0.0;  // file units
+};
+
+// The warping paths of all performers merged into one timeline: step t holds one frame of every
+// performer, frames[t * K + k]. Every performer's frames are non-decreasing along the timeline,
+// start at 0 and end at its last frame.
+struct Timeline {
+  int performers = 0;
+  std::vector<int> frames;
+  int length() const { return performers > 0 ? static_cast<int>(frames.size()) / performers : 0; }
+  int frame(int step, int performer) const { return frames[step * performers + performer]; }
+};
+
+// A segmentation of the timeline from one speed curve.
+struct TimelineSegmentation {
+  std::vector<BodyPart> effectors;  // whose speeds were summed
+  std::vector<double> speed_curve;  // summed normalised speed per timeline step
+  GaussianMixture mixture;
+  SegmentBoundaries boundaries;     // in timeline steps
+  std::vector<std::vector<int>> performer_frames;  // [k]: boundaries as frames of performer k
+};
+
+struct StageTiming {
+  std::string stage;
+  double ms = 0.0;
+};
+
+struct Analysis {
+  int reference = 0;
+  double fps = 0.0;  // common analysis frame rate (the reference's)
+  std::vector<PerformerAnalysis> performers;
+  // [k]: the alignment of performer k against the reference (path steps are {reference frame,
+  // frame of k}); default-constructed for the reference itself.
+  std::vector<DtwResult> alignments;
+  Timeline timeline;
+  TimelineSegmentation body;                  // the main segmentation
+  std::vector<TimelineSegmentation> limbs;    // per-part mode: one per kLimbParts entry
+  // The earlier method (speed minima) on the reference's own speed curve.
+  SegmentBoundaries baseline;
+  double max_reconstruction_error_rad = 0.0;  // over all performers
+  std::vector<StageTiming> timings;           // in stage order, then "total"
+  std::vector<std::string> warnings;          // e.g. a DTW path touching its band's edge
+};
+
+// Runs the analysis. Errors: fewer than two performers, a reference or mirror index out of range,
+// an invalid motion, a body map without waist, hands and feet (naming the performer), skeletons
+// that cannot be normalised onto the reference, invalid options.
+Result<Analysis> analyze(std::vector<NamedMotion> performers, const AnalysisOptions& options = {});
+
+// Merges warping paths into a timeline (exposed for tests). paths[k] aligns the reference
+// (path step .i) with performer k (.j); paths[reference] is ignored (may be empty). For one other
+// performer the timeline is exactly its path.
+Timeline merge_paths(const std::vector<std::vector<DtwStep>>& paths, int reference,
+                     int reference_frames);
+
+// Frames of every performer at each boundary of `boundaries` (timeline steps, possibly
+// fractional), made strictly increasing, starting at 0 and ending at the performer's last frame.
+std::vector<std::vector<int>> boundary_frames(const Timeline& timeline,
+                                              const SegmentBoundaries& boundaries,
+                                              const std::vector<int>& frame_counts);
+
+}  // namespace kosei

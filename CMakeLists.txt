@@ -11,6 +11,7 @@ endif()
 
 option(KOSEI_BUILD_VIEWER "Build the OpenGL viewer and render library" ON)
 option(KOSEI_BUILD_TESTS "Build the test suite" ON)
+option(KOSEI_BUILD_BENCH "Build the Google Benchmark target `bench`" ON)
 option(KOSEI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 # Warnings are errors on the project's own targets only (dependencies are system headers).
@@ -37,6 +38,9 @@ if(KOSEI_BUILD_VIEWER)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
   add_subdirectory(render)
   add_subdirectory(app)
+endif()
+if(KOSEI_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()
 if(KOSEI_BUILD_TESTS)
   enable_testing()

@@ -1,4 +1,5 @@
-// DTW timings: the paper's 10 s pair (1200 x 1200 frames) and a 10 min pair (72,000 frames).
+// DTW timings: the paper's 10 s pair (1200 x 1200 frames at 120 Hz) and a 10 min pair (72,000
+// frames; the automatic band, 7,200 frames, needs about 250 MB of backpointers).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -47,14 +48,14 @@ void BM_Dtw(benchmark::State& state) {
 BENCHMARK(BM_Dtw)
     ->ArgNames({"frames", "dims", "band"})
     ->Args({1200, 1, 0})
-    ->Args({1200, 4, 0})
-    ->Args({1200, 4, -1})
-    ->Args({1200, 12, 0})
+    ->Args({1200, 3, 0})  // one effector's velocity, as the analysis pipeline aligns
+    ->Args({1200, 3, -1})
+    ->Args({1200, 12, 0})  // four effectors
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Dtw)
     ->ArgNames({"frames", "dims", "band"})
     ->Args({72000, 1, -1})
-    ->Args({72000, 4, -1})
+    ->Args({72000, 3, -1})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 

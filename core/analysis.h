@@ -42,6 +42,13 @@ struct NamedMotion {
 inline constexpr std::array<BodyPart, 4> kLimbParts = {BodyPart::LeftHand, BodyPart::RightHand,
                                                        BodyPart::LeftFoot, BodyPart::RightFoot};
 
+// The mixture options analyze() uses by default (MixtureOptions with sigma_min = 6).
+inline MixtureOptions default_analysis_mixture() {
+  MixtureOptions m;
+  m.sigma_min = 6.0;
+  return m;
+}
+
 struct AnalysisOptions {
   int reference = 0;               // index of the reference performer
   std::vector<int> mirrored;       // performers mirrored left/right before anything else
@@ -55,8 +62,10 @@ struct AnalysisOptions {
   bool per_part = false;
   VelocityOptions velocity;
   DtwOptions dtw;
-  // sigma_min / sigma_max are given for 120 Hz and scaled to the analysis frame rate.
-  MixtureOptions mixture;
+  // sigma_min / sigma_max are given for 120 Hz and scaled to the analysis frame rate. The
+  // narrowest Gaussian is 6 samples (50 ms at 120 Hz): no human movement is shorter, so a narrower
+  // one could only fit a capture spike.
+  MixtureOptions mixture = default_analysis_mixture();
   MixtureSegmentOptions segmentation;
   SpeedMinimaOptions baseline;
   double placement_window_s = 0.5;  // start placement window for floor alignment

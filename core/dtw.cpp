@@ -443,6 +443,13 @@ std::string validate(const FeatureView& a, const FeatureView& b, const DtwOption
   return {};
 }
 
+// The first band of the automatic choice: 10% of the longer sequence, at least 64 frames and at
+// most 4096 (34 s at 120 Hz; beyond that the band widens only when the path needs it).
+std::int64_t initial_automatic_band(int longest) {
+  const std::int64_t tenth = (std::int64_t{longest} + 9) / 10;
+  return std::clamp<std::int64_t>(tenth, 64, 4096);
+}
+
 std::string too_large(const BandLayout& layout, std::size_t limit) {
   return "DTW: the band needs " + std::to_string(layout.byte_offset.back() >> 20) +
          " MiB of backpointers, more than the limit of " + std::to_string(limit >> 20) +
@@ -462,9 +469,7 @@ Result<DtwResult> dtw_align(const FeatureView& a, const FeatureView& b, const Dt
   const int m = b.frames;
   const bool automatic = options.band == -1;
   const int longest = std::max(n, m);
-  std::int64_t band = automatic
-                          ? std::max<std::int64_t>(64, (longest * std::int64_t{10} + 99) / 100)
-                          : options.band;
+  std::int64_t band = automatic ? initial_automatic_band(longest) : options.band;
   DtwResult result;
   std::unique_ptr<std::uint8_t[]> bits;  // not zeroed: every byte is written by the pass
   for (;;) {

@@ -74,6 +74,37 @@ std::vector<Vec3> body_frame_positions(const Motion& motion, const BodyMap& map,
   return body_frame_positions_of(motion, map, joints);
 }
 
+int repair_glitches(std::vector<Vec3>& track, double factor) {
+  const int n = static_cast<int>(track.size());
+  if (n < 3 || !(factor > 0.0)) return 0;
+  std::vector<double> steps(n - 1);
+  for (int f = 1; f < n; ++f) steps[f - 1] = (track[f] - track[f - 1]).norm();
+  const double limit = factor * percentile(steps, 95.0);
+  if (!(limit > 0.0)) return 0;
+  std::vector<bool> bad(n, false);
+  for (int f = 1; f < n; ++f)
+    if (steps[f - 1] > limit) bad[f - 1] = bad[f] = true;
+  int repaired = 0, last_good = -1;
+  for (int f = 0; f <= n; ++f) {
+    if (f < n && bad[f]) continue;
+    // Frames (last_good, f) are glitched: interpolate between the good frames around them.
+    for (int g = last_good + 1; g < f; ++g) {
+      ++repaired;
+      if (last_good < 0 && f >= n) return 0;  // nothing good to repair from
+      if (last_good < 0) {
+        track[g] = track[f];
+      } else if (f >= n) {
+        track[g] = track[last_good];
+      } else {
+        const double w = static_cast<double>(g - last_good) / (f - last_good);
+        track[g] = (1.0 - w) * track[last_good] + w * track[f];
+      }
+    }
+    last_good = f;
+  }
+  return repaired;
+}
+
 std::vector<Vec3> differentiate_positions(std::span<const Vec3> positions, double frame_time,
                                           double smoothing_s) {
   const size_t n = positions.size();
@@ -117,6 +148,7 @@ EffectorVelocities effector_velocities(const Motion& motion, const BodyMap& map,
   std::vector<Vec3> track(frames);
   for (int e = 0; e < n; ++e) {
     for (int f = 0; f < frames; ++f) track[f] = all[static_cast<size_t>(f) * n + e];
+    out.repaired_frames += repair_glitches(track, options.glitch_factor);
     const std::vector<Vec3> v =
         differentiate_positions(track, motion.frame_time, options.smoothing_s);
     for (int f = 0; f < frames; ++f) out.velocities[static_cast<size_t>(f) * n + e] = v[f];

@@ -32,7 +32,19 @@ struct VelocityOptions {
   double smoothing_s = 1.0 / 60.0;  // Gaussian sigma in seconds, >= 0 (0: no smoothing)
   double percentile = 95.0;         // of the summed speed, in percent, in (0, 100]
   double outlier_factor = 4.0;      // clamp above this many times the scale, >= 1
+  // Capture glitches: a frame-to-frame step of an effector larger than glitch_factor times the
+  // 95th percentile of its steps (and than 2% of the distance to the waist... see
+  // repair_glitches()) marks the frames around it as glitched; 0 disables the repair.
+  double glitch_factor = 6.0;
 };
+
+// Repairs capture glitches in a body-frame track in place: every step |p(f) - p(f-1)| above
+// `factor` times the 95th percentile of all steps marks frames f-1 and f as glitched (a run of
+// large steps, such as the salsa files' start-up frames, marks the whole run); glitched positions
+// are replaced by linear interpolation between the nearest good frames (held constant before the
+// first and after the last good frame). Returns the number of repaired frames. A track with fewer
+// than 3 positions, factor <= 0, or no motion at all is left unchanged.
+int repair_glitches(std::vector<Vec3>& track, double factor);
 
 // The `p`-th percentile (0 <= p <= 100) of `values` with linear interpolation between the closest
 // ranks (rank p/100 * (n-1) of the sorted values). 0 for no values.
@@ -82,7 +94,8 @@ struct EffectorVelocities {
   // The normalisation scale: the percentile of the raw summed speed, units per second
   // (1 when the raw speed is zero everywhere, which leaves zero features).
   double scale = 1.0;
-  int clamped_frames = 0;  // frames whose summed speed was clamped
+  int clamped_frames = 0;   // frames whose summed speed was clamped
+  int repaired_frames = 0;  // glitched frames repaired (summed over effectors)
 };
 
 // The velocities of `effectors` (e.g. {LeftHand, RightHand, LeftFoot, RightFoot}) and their

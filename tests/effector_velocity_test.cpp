@@ -264,7 +264,28 @@ TEST(EffectorVelocity, OutliersAreClampedKeepingTheirDirection) {
   EXPECT_NEAR(*std::max_element(v.speed.begin(), v.speed.end()), options.outlier_factor, 1e-12);
 }
 
-TEST(EffectorVelocity, SalsaStartupTransientsAreClampedNotNormalisedBy) {
+TEST(EffectorVelocity, RepairGlitchesInterpolatesSpikesAndHoldsStartupRuns) {
+  // Glitches are rare in real capture (well under 5% of the frames, so the 95th percentile of
+  // the steps is a normal step).
+  std::vector<Vec3> track;
+  for (int f = 0; f < 1000; ++f) track.emplace_back(0.01 * f, 0.5 * std::sin(0.05 * f), 0.0);
+  const std::vector<Vec3> clean = track;
+  track[40].y() += 0.3;                                  // an isolated spike
+  for (int f = 0; f < 4; ++f) track[f].x() += 0.2 * f;  // start-up jumps
+  EXPECT_GT(repair_glitches(track, 6.0), 0);
+  // The spike is gone: the repaired sample lies on the line through its good neighbours.
+  EXPECT_NEAR((track[40] - clean[40]).norm(), 0.0, 5e-3);
+  // The start-up run is held at the first good frame.
+  for (int f = 0; f < 3; ++f) EXPECT_NEAR((track[f] - track[4]).norm(), 0.0, 0.05) << f;
+  // Untouched elsewhere.
+  for (int f = 45; f < 1000; ++f) EXPECT_EQ(track[f], clean[f]);
+  // A clean track is left alone.
+  std::vector<Vec3> again = clean;
+  EXPECT_EQ(repair_glitches(again, 6.0), 0);
+  EXPECT_EQ(again, clean);
+}
+
+TEST(EffectorVelocity, SalsaStartupTransientsAreRepairedNotNormalisedBy) {
   const std::string path = testing::shared_data("cmu-salsa/60_10_scaled.bvh");
   KOSEI_REQUIRE_FILE(path);
   Result<Motion> m = load_bvh(path);
@@ -281,8 +302,14 @@ TEST(EffectorVelocity, SalsaStartupTransientsAreClampedNotNormalisedBy) {
   ASSERT_EQ(validate_motion(trimmed), "");
   const EffectorVelocities t = effector_velocities(trimmed, map, kFour);
   EXPECT_NEAR(v.scale / t.scale, 1.0, 0.03);
-  // The transient stands far above the normalised range.
-  EXPECT_GT(*std::max_element(v.speed.begin(), v.speed.begin() + 5), 2.0);
+  // The transient (hands jumping about 18 cm per frame) is repaired: the first frames lie in
+  // the normal range instead of standing far above it.
+  EXPECT_GT(v.repaired_frames, 0);
+  EXPECT_LT(*std::max_element(v.speed.begin(), v.speed.begin() + 5), 1.5);
+  VelocityOptions no_repair;
+  no_repair.glitch_factor = 0.0;
+  const EffectorVelocities raw = effector_velocities(*m, map, kFour, no_repair);
+  EXPECT_GT(*std::max_element(raw.speed.begin(), raw.speed.begin() + 5), 2.0);
 }
 
 }  // namespace

@@ -5,7 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
+
+#include "core/bvh.h"
+#include "core/motion.h"
+#include "tests/test_data.h"
 
 namespace kosei {
 namespace {
@@ -204,6 +209,65 @@ TEST(Segmentation, EmIsRobustToJitterWhileSpeedMinimaOverSegment) {
     expect_well_formed(minima, length);
     EXPECT_GT(minima.segment_count(), 5 * em.segment_count()) << "seed " << seed;
   }
+}
+
+// Speed of `joint` relative to the root, in world axes, lightly smoothed and divided by its
+// 95th percentile (so that start-up jumps do not set the scale).
+std::vector<double> relative_speed(const Motion& m, const std::string& joint, double smoothing) {
+  const auto it = std::find(m.skeleton.names.begin(), m.skeleton.names.end(), joint);
+  EXPECT_NE(it, m.skeleton.names.end());
+  const auto j = static_cast<std::size_t>(it - m.skeleton.names.begin());
+  std::vector<double> speed(m.frame_count, 0.0);
+  Vec3 before = Vec3::Zero();
+  for (int f = 0; f < m.frame_count; ++f) {
+    const std::vector<Vec3> p = world_positions(m, f);
+    const Vec3 now = p[j] - p[0];
+    if (f > 0) speed[f] = (now - before).norm() / m.frame_time;
+    before = now;
+  }
+  speed[0] = speed.size() > 1 ? speed[1] : 0.0;
+  speed = smooth_gaussian(speed, smoothing);
+  std::vector<double> sorted = speed;
+  std::sort(sorted.begin(), sorted.end());
+  const double scale = sorted[sorted.size() * 95 / 100];
+  for (double& v : speed) v = std::min(v / scale, 1.5);
+  return speed;
+}
+
+TEST(Segmentation, RealSalsaGivesAStableDozenWhereSpeedMinimaGiveDozens) {
+  const std::string lead = testing::shared_data("cmu-salsa/60_10_scaled.bvh");
+  const std::string follow = testing::shared_data("cmu-salsa/61_10_scaled.bvh");
+  KOSEI_REQUIRE_FILE(lead);
+  KOSEI_REQUIRE_FILE(follow);
+  const Result<Motion> a = load_bvh(lead);
+  const Result<Motion> b = load_bvh(follow);
+  ASSERT_TRUE(a.ok() && b.ok());
+  std::vector<int> counts;
+  for (double smoothing : {0.0, 1.0, 2.0, 4.0}) {
+    const std::vector<double> sa = relative_speed(*a, "lHand", smoothing);
+    const std::vector<double> sb = relative_speed(*b, "lHand", smoothing);
+    const Result<DtwResult> path = dtw_align(feature_view(sa, 1), feature_view(sb, 1));
+    ASSERT_TRUE(path.ok());
+    std::vector<double> summed;  // the paper's summed speed along the path
+    for (const DtwStep& s : path->path) summed.push_back(sa[s.i] + sb[s.j]);
+    const Result<GaussianMixture> m = fit_gaussian_mixture(summed);
+    ASSERT_TRUE(m.ok());
+    EXPECT_TRUE(m->converged);
+    const SegmentBoundaries em = segment_by_mixture(*m);
+    expect_well_formed(em, static_cast<int>(summed.size()));
+    counts.push_back(em.segment_count());
+    // The baseline cuts at every wiggle: several times as many segments.
+    EXPECT_GT(segment_by_speed_minima(summed).segment_count(), 4 * em.segment_count())
+        << "smoothing " << smoothing;
+  }
+  // About a dozen movements in 10 s, whatever the smoothing (peak counting gives 4 to 49).
+  for (int c : counts) {
+    EXPECT_GE(c, 10);
+    EXPECT_LE(c, 20);
+  }
+  EXPECT_LE(*std::max_element(counts.begin(), counts.end()) -
+                *std::min_element(counts.begin(), counts.end()),
+            4);
 }
 
 TEST(Segmentation, PathFramesInterpolate) {

@@ -27,6 +27,7 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(cli)

@@ -11,7 +11,7 @@ namespace {
 constexpr double kWidthPerLength = 0.16;
 constexpr double kMinWidth = 0.003;
 constexpr double kMaxWidth = 0.04;
-constexpr double kTaper = 0.65;        // child-end half-width / parent-end half-width
+constexpr double kTaper = 0.65;         // child-end half-width / parent-end half-width
 constexpr double kCubePerLength = 0.3;  // leaf cube half-size / incoming bone length
 constexpr double kRootCube = 0.02;      // leaf cube half-size of a lone root, relative to size
 
@@ -103,11 +103,10 @@ BodyMesh make_body_mesh(const BodyMeshInput& in) {
     if (in.tips[j]) {
       add_bone(mesh, in.positions[j], *in.tips[j], size, j);
     } else if (children[j] == 0) {
-      const double incoming =
-          j > 0 ? (in.positions[j] - in.positions[in.parents[j]]).norm() : 0.0;
-      const double h = j > 0 ? std::clamp(kCubePerLength * incoming, kMinWidth * size,
-                                          kMaxWidth * size)
-                             : kRootCube * size;
+      const double incoming = j > 0 ? (in.positions[j] - in.positions[in.parents[j]]).norm() : 0.0;
+      const double h =
+          j > 0 ? std::clamp(kCubePerLength * incoming, kMinWidth * size, kMaxWidth * size)
+                : kRootCube * size;
       const Vec3 up = h * Vec3::UnitY();
       add_box(mesh, in.positions[j] - up, in.positions[j] + up, h, h, j);
     }

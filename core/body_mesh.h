@@ -14,9 +14,9 @@ namespace kosei {
 
 // Triangle mesh with flat-shaded faces (each face has its own four vertices).
 struct BodyMesh {
-  std::vector<Vec3> positions;       // bind-pose world positions
-  std::vector<Vec3> normals;         // unit outward face normals, one per vertex
-  std::vector<int> joints;           // the joint each vertex is bound to (weight 1)
+  std::vector<Vec3> positions;         // bind-pose world positions
+  std::vector<Vec3> normals;           // unit outward face normals, one per vertex
+  std::vector<int> joints;             // the joint each vertex is bound to (weight 1)
   std::vector<std::uint32_t> indices;  // triangles, counter-clockwise seen from outside
 
   int vertex_count() const { return static_cast<int>(positions.size()); }
@@ -24,8 +24,8 @@ struct BodyMesh {
 
 // What the mesh is built from, all per joint (same length as `parents`, depth-first order).
 struct BodyMeshInput {
-  std::vector<int> parents;        // parents[0] == -1, parents[j] < j
-  std::vector<Vec3> positions;     // world position of every joint in the bind pose
+  std::vector<int> parents;               // parents[0] == -1, parents[j] < j
+  std::vector<Vec3> positions;            // world position of every joint in the bind pose
   std::vector<std::optional<Vec3>> tips;  // world position of the joint's End Site, if any
   // When false, no bone is drawn from the joint's parent to the joint (its translation is
   // animated, so a box rigidly bound to the parent would not reach it). Empty means all true.

@@ -82,8 +82,8 @@ class BufferBuilder {
   }
 
   static Json make_accessor(int view, int component_type, size_t count, const char* type) {
-    return {{"bufferView", view}, {"componentType", component_type}, {"count", count},
-            {"type", type}};
+    return {
+        {"bufferView", view}, {"componentType", component_type}, {"count", count}, {"type", type}};
   }
 
   int push(Json accessor) {
@@ -161,8 +161,8 @@ int add_nodes(const Scene& s, Json& nodes) {
   }
   for (int j = 0; j < joints; ++j)
     if (sk.end_sites[j])
-      nodes.push_back({{"name", sk.names[j] + "_end"},
-                       {"translation", vec_json(*sk.end_sites[j] * s.scale)}});
+      nodes.push_back(
+          {{"name", sk.names[j] + "_end"}, {"translation", vec_json(*sk.end_sites[j] * s.scale)}});
   nodes.push_back({{"name", "body"}, {"mesh", 0}, {"skin", 0}});
   return static_cast<int>(nodes.size()) - 1;
 }
@@ -173,9 +173,9 @@ BodyMesh make_mesh(const Scene& s) {
   in.parents = sk.parents;
   in.positions = s.bind_positions;
   for (int j = 0; j < sk.joint_count(); ++j) {
-    in.tips.push_back(sk.end_sites[j] ? std::optional<Vec3>(s.bind_positions[j] +
-                                                            *sk.end_sites[j] * s.scale)
-                                      : std::nullopt);
+    in.tips.push_back(sk.end_sites[j]
+                          ? std::optional<Vec3>(s.bind_positions[j] + *sk.end_sites[j] * s.scale)
+                          : std::nullopt);
     in.bone_from_parent.push_back(!translation_moves(s.motion, j));
   }
   return make_body_mesh(in);
@@ -202,10 +202,8 @@ Json add_mesh(const BodyMesh& mesh, BufferBuilder& b) {
   } else {
     indices = b.add_integers(mesh.indices, "SCALAR", 1, kElementArrayBuffer);
   }
-  Json primitive = {{"attributes", attributes},
-                    {"indices", indices},
-                    {"material", 0},
-                    {"mode", kTriangles}};
+  Json primitive = {
+      {"attributes", attributes}, {"indices", indices}, {"material", 0}, {"mode", kTriangles}};
   return {{"name", "body"}, {"primitives", Json::array({primitive})}};
 }
 
@@ -257,13 +255,14 @@ Json add_animation(const Scene& s, const std::vector<float>& times, BufferBuilde
   Json samplers = Json::array(), channels = Json::array();
   auto add_channel = [&](int node, const char* path, int output) {
     samplers.push_back({{"input", input}, {"interpolation", "LINEAR"}, {"output", output}});
-    channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", node}, {"path", path}}}});
+    channels.push_back(
+        {{"sampler", samplers.size() - 1}, {"target", {{"node", node}, {"path", path}}}});
   };
   for (int j = 0; j < m.joint_count(); ++j) {
     add_channel(j, "rotation", b.add_floats(rotation_keys(m, j), "VEC4", 4, false, 0));
     if (translation_animated(m, j))
-      add_channel(j, "translation", b.add_floats(translation_keys(m, j, s.scale), "VEC3", 3,
-                                                 false, 0));
+      add_channel(j, "translation",
+                  b.add_floats(translation_keys(m, j, s.scale), "VEC3", 3, false, 0));
   }
   return {{"name", "motion"}, {"samplers", samplers}, {"channels", channels}};
 }
@@ -279,12 +278,11 @@ Json make_document(const Scene& s, const std::vector<float>& times, std::string&
   doc["scenes"] = Json::array({{{"name", "scene"}, {"nodes", {0, body}}}});
   doc["nodes"] = std::move(nodes);
   doc["meshes"] = Json::array({add_mesh(make_mesh(s), b)});
-  doc["materials"] = Json::array(
-      {{{"name", "body"},
-        {"pbrMetallicRoughness",
-         {{"baseColorFactor", {0.72, 0.74, 0.78, 1.0}},
-          {"metallicFactor", 0.0},
-          {"roughnessFactor", 0.7}}}}});
+  doc["materials"] = Json::array({{{"name", "body"},
+                                   {"pbrMetallicRoughness",
+                                    {{"baseColorFactor", {0.72, 0.74, 0.78, 1.0}},
+                                     {"metallicFactor", 0.0},
+                                     {"roughnessFactor", 0.7}}}}});
   Json joints = Json::array();
   for (int j = 0; j < s.motion.joint_count(); ++j) joints.push_back(j);
   doc["skins"] = Json::array({{{"name", "skeleton"},
@@ -309,8 +307,7 @@ std::string base64(std::string_view bytes) {
     std::uint32_t v = 0;
     for (size_t k = 0; k < 3; ++k)
       v = (v << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
-    for (size_t k = 0; k < 4; ++k)
-      out += k <= n ? kAlphabet[(v >> (18 - 6 * k)) & 63u] : '=';
+    for (size_t k = 0; k < 4; ++k) out += k <= n ? kAlphabet[(v >> (18 - 6 * k)) & 63u] : '=';
   }
   return out;
 }

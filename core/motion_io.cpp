@@ -6,6 +6,8 @@
 
 #include "core/bvh.h"
 #include "core/file_io.h"
+#include "core/gltf_export.h"
+#include "core/gltf_import.h"
 
 namespace kosei {
 
@@ -19,7 +21,8 @@ std::string file_extension(const std::string& path) {
 Result<Motion> load_motion(const std::string& path) {
   const std::string ext = file_extension(path);
   if (ext == ".bvh") return load_bvh(path);
-  return Error{path, 0, "unsupported file type '" + ext + "' (expected .bvh)"};
+  if (ext == ".gltf" || ext == ".glb") return load_gltf(path);
+  return Error{path, 0, "unsupported file type '" + ext + "' (expected .bvh, .gltf or .glb)"};
 }
 
 Status save_motion(const Motion& motion, const std::string& path,
@@ -28,7 +31,8 @@ Status save_motion(const Motion& motion, const std::string& path,
     if (same_file(in, path)) return Error{path, 0, "refusing to overwrite an input file"};
   const std::string ext = file_extension(path);
   if (ext == ".bvh") return save_bvh(motion, path);
-  return Error{path, 0, "unsupported output type '" + ext + "' (expected .bvh)"};
+  if (ext == ".gltf" || ext == ".glb") return save_gltf(motion, path);
+  return Error{path, 0, "unsupported output type '" + ext + "' (expected .bvh, .gltf or .glb)"};
 }
 
 }  // namespace kosei

@@ -100,6 +100,7 @@ std::optional<double> gaussian_intersection(const GaussianComponent& a,
 SegmentBoundaries segment_by_mixture(const GaussianMixture& mixture,
                                      const MixtureSegmentOptions& options) {
   SegmentBoundaries out = start_boundaries(mixture.length);
+  if (mixture.length < 1) return out;
   double top = 0.0;
   for (const GaussianComponent& c : mixture.components) top = std::max(top, c.amplitude);
   std::vector<GaussianComponent> kept;

@@ -8,6 +8,7 @@ target_link_libraries(kosei_tests PRIVATE kosei_core GTest::gtest GTest::gtest_m
 target_compile_definitions(kosei_tests PRIVATE
   KOSEI_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   KOSEI_CLI_PATH="$<TARGET_FILE:kosei-cli>")
+target_compile_definitions(kosei_tests PRIVATE KOSEI_GLTF_VALIDATOR="${PROJECT_SOURCE_DIR}/tests/tools/validate_gltf.js")
 kosei_warnings(kosei_tests)
 add_dependencies(kosei_tests kosei-cli)
 gtest_discover_tests(kosei_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

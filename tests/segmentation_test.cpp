@@ -162,6 +162,9 @@ TEST(Segmentation, NegligibleComponentsAreIgnored) {
 TEST(Segmentation, DegenerateMixtures) {
   GaussianMixture empty;
   EXPECT_TRUE(segment_by_mixture(empty).index.empty());
+  GaussianMixture no_length;  // components but no samples
+  no_length.components = {component(0, 2, 1.0), component(5, 2, 1.0)};
+  EXPECT_TRUE(segment_by_mixture(no_length).index.empty());
   empty.length = 1;
   EXPECT_EQ(segment_by_mixture(empty).index, std::vector<int>{0});
   empty.length = 50;

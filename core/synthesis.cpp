@@ -1,0 +1,462 @@
+#include "core/synthesis.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kosei {
+
+namespace {
+
+const ListRatios& list_ratios(const BlendRatios& r, int list) {
+  return list == 0 ? r.body : r.limbs[list - 1];
+}
+
+// --- Correspondence ---
+
+// Performer k's frame at timeline position `pos`, computed as boundary_frames() does before it
+// drops repeats (linear between the two timeline steps around pos, rounded).
+int timeline_frame(const Timeline& t, double pos, int k) {
+  const int last_step = t.length() - 1;
+  const double p = std::clamp(pos, 0.0, static_cast<double>(last_step));
+  const int s0 = static_cast<int>(std::floor(p));
+  const int s1 = std::min(s0 + 1, last_step);
+  const double w = p - s0;
+  return static_cast<int>(std::lround((1.0 - w) * t.frame(s0, k) + w * t.frame(s1, k)));
+}
+
+// Performer k's frame at every boundary of `seg` (repeats restored), checked against its own
+// boundary list.
+Result<std::vector<int>> performer_boundaries(const Analysis& a, const TimelineSegmentation& seg,
+                                              int k) {
+  const std::vector<int>& own = seg.performer_frames[k];
+  const int last = a.performers[k].motion.frame_count - 1;
+  const size_t count = std::max<size_t>(seg.boundaries.position.size(), 2);
+  if (own.size() == count) return own;
+  std::vector<int> u(count, 0);
+  u.back() = last;
+  for (size_t b = 1; b + 1 < count; ++b)
+    u[b] = std::min(std::max(timeline_frame(a.timeline, seg.boundaries.position[b], k), u[b - 1]),
+                    last);
+  std::vector<int> unique = u;
+  unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
+  if (unique != own)
+    return Error{a.performers[k].name, 0,
+                 "its stop frames do not follow the common segmentation; cannot blend"};
+  return u;
+}
+
+// The correspondence of one list: every performer's frames, consecutive boundaries that are equal
+// for every performer merged, and the index of each frame among the performer's own list.
+Result<CorrespondingBoundaries> correspond(const Analysis& a, const TimelineSegmentation& seg) {
+  const int k_count = static_cast<int>(a.performers.size());
+  std::vector<std::vector<int>> per(k_count);
+  for (int k = 0; k < k_count; ++k) {
+    auto u = performer_boundaries(a, seg, k);
+    if (!u) return u.error();
+    per[k] = std::move(u.value());
+  }
+  CorrespondingBoundaries c;
+  c.performers = k_count;
+  std::vector<int> row(k_count), previous;
+  for (size_t b = 0; b < per[0].size(); ++b) {
+    for (int k = 0; k < k_count; ++k) row[k] = per[k][b];
+    if (row == previous) continue;
+    c.frames.insert(c.frames.end(), row.begin(), row.end());
+    for (int k = 0; k < k_count; ++k) {
+      const std::vector<int>& own = seg.performer_frames[k];
+      c.key_index.push_back(
+          static_cast<int>(std::lower_bound(own.begin(), own.end(), row[k]) - own.begin()));
+    }
+    previous = row;
+  }
+  return c;
+}
+
+// Which list every joint of the reference uses: part_boundaries() with one marker list per body
+// part (a list holding just the part's index) tells which part's list each joint follows.
+std::vector<int> joint_lists(const PerformerAnalysis& ref, bool per_part) {
+  const int joints = ref.motion.joint_count();
+  std::vector<int> out(joints, 0);
+  if (!per_part) return out;
+  std::array<std::vector<int>, kBodyPartCount> markers;
+  for (int p = 0; p < kBodyPartCount; ++p) markers[p] = {p};
+  const JointBoundaries b = part_boundaries(ref.motion.skeleton, ref.map, markers);
+  for (int j = 0; j < joints; ++j) {
+    const int part = b.lists[b.list_of_joint[j]].front();
+    for (size_t l = 0; l < kLimbParts.size(); ++l)
+      if (part == static_cast<int>(kLimbParts[l])) out[j] = static_cast<int>(l) + 1;
+  }
+  return out;
+}
+
+// Matches every performer's joints to the reference's by name.
+Status match_joints(const Analysis& a, SynthesisSetup& s) {
+  const Skeleton& ref = a.performers[a.reference].motion.skeleton;
+  const int joints = ref.joint_count();
+  s.performer_joint.assign(static_cast<size_t>(s.performers) * joints, 0);
+  for (int k = 0; k < s.performers; ++k) {
+    const PerformerAnalysis& p = a.performers[k];
+    if (p.motion.joint_count() != joints)
+      return Error{p.name, 0,
+                   "has " + std::to_string(p.motion.joint_count()) + " joints, the reference has " +
+                       std::to_string(joints)};
+    for (int j = 0; j < joints; ++j) {
+      const int pj = p.motion.skeleton.find(ref.names[j]);
+      if (pj < 0) return Error{p.name, 0, "has no joint '" + ref.names[j] + "' to blend"};
+      s.performer_joint[static_cast<size_t>(k) * joints + j] = pj;
+    }
+  }
+  return Ok{};
+}
+
+// Checks that every performer's keys of every joint sit at the frames of its list, and that the
+// heading joints agree; fills the heading offsets.
+Status check_decompositions(const Analysis& a, SynthesisSetup& s) {
+  const int joints = static_cast<int>(s.list_of_joint.size());
+  const Decomposition& ref = a.performers[a.reference].decomposition;
+  s.heading_joint.assign(joints, 0);
+  s.heading_offset.assign(static_cast<size_t>(s.performers) * joints, 0.0);
+  for (int j = 0; j < joints; ++j) s.heading_joint[j] = ref.heading_joint[j];
+  for (int k = 0; k < s.performers; ++k) {
+    const PerformerAnalysis& p = a.performers[k];
+    const Decomposition& d = p.decomposition;
+    if (!validate_decomposition(d).empty() || d.frame_count != p.motion.frame_count)
+      return Error{p.name, 0, "its decomposition does not match its motion"};
+    for (int j = 0; j < joints; ++j) {
+      const size_t kj = static_cast<size_t>(k) * joints + j;
+      const int pj = s.performer_joint[kj];
+      const int list = s.list_of_joint[j];
+      const TimelineSegmentation& seg = list == 0 ? a.body : a.limbs[list - 1];
+      const std::vector<int>& own = seg.performer_frames[k];
+      const std::vector<BoundaryKey>& keys = d.keys[pj];
+      bool same = keys.size() == own.size();
+      for (size_t b = 0; same && b < own.size(); ++b) same = keys[b].frame == own[b];
+      if (!same)
+        return Error{p.name, 0,
+                     "the stop poses of joint '" + p.motion.skeleton.names[pj] +
+                         "' are not at its stop frames"};
+      if (d.heading_joint[pj] != s.heading_joint[j])
+        return Error{p.name, 0,
+                     "joint '" + p.motion.skeleton.names[pj] +
+                         "' is split into heading and tilt for one performer only"};
+      if (s.heading_joint[j]) {
+        const double gap = ref.keys[j].front().heading - keys.front().heading;
+        s.heading_offset[kj] = 2.0 * kPi * std::round(gap / (2.0 * kPi));
+      }
+    }
+  }
+  return Ok{};
+}
+
+// --- Evaluation helpers ---
+
+// Performer k's style rotation and translation style of its joint pj at real frame x in
+// [f0, f1], interpolated between the frames around x (x exactly on a frame reads that frame).
+struct StyleSample {
+  Quat rotation;
+  Vec3 translation;
+};
+
+Vec3 translation_style_at(const Decomposition& d, int pj, int f) {
+  if (pj == 0) return d.root_style[f];
+  if (d.translation_style.empty()) return Vec3::Zero();
+  return d.translation_style[static_cast<size_t>(f) * d.joint_count + pj];
+}
+
+StyleSample style_at(const Decomposition& d, int pj, double x, int f1) {
+  int i0 = static_cast<int>(std::floor(x));
+  double a = x - i0;
+  if (i0 >= f1) {
+    i0 = f1;
+    a = 0.0;
+  }
+  const Quat& q0 = d.style[static_cast<size_t>(i0) * d.joint_count + pj];
+  const Vec3 r0 = translation_style_at(d, pj, i0);
+  if (a == 0.0) return {q0, r0};
+  const Quat& q1 = d.style[static_cast<size_t>(i0 + 1) * d.joint_count + pj];
+  return {quat_slerp_shortest(q0, q1, a), (1.0 - a) * r0 + a * translation_style_at(d, pj, i0 + 1)};
+}
+
+}  // namespace
+
+// --- Blending formulas ---
+
+Quat blend_rotations(std::span<const Quat> q, std::span<const double> w) {
+  size_t base = 0;
+  for (size_t k = 1; k < q.size(); ++k)
+    if (w[k] > w[base]) base = k;
+  if (q.size() == 2) {
+    const size_t other = 1 - base;
+    if (w[other] == 0.0) return q[base];
+    return (q[base] * quat_exp(w[other] * quat_log(q[base].conjugate() * q[other]))).normalized();
+  }
+  Quat m = q[base];
+  for (int step = 0; step < 32; ++step) {
+    Vec3 v = Vec3::Zero();
+    for (size_t k = 0; k < q.size(); ++k)
+      if (w[k] != 0.0) v += w[k] * quat_log(m.conjugate() * q[k]);
+    if (v.norm() < 1e-13) break;
+    m = (m * quat_exp(v)).normalized();
+  }
+  return m;
+}
+
+std::vector<double> blend_boundary_frames(std::span<const int> frames,
+                                          std::span<const double> weights, int performers,
+                                          int last) {
+  const int n = static_cast<int>(frames.size()) / performers;
+  std::vector<double> e(n, 0.0);
+  for (int b = 1; b + 1 < n; ++b)
+    for (int k = 0; k < performers; ++k) {
+      const size_t i = static_cast<size_t>(b) * performers + k;
+      e[b] += weights[i] * frames[i];
+    }
+  e[n - 1] = last;
+  for (int b = 1; b + 1 < n; ++b) e[b] = std::max(e[b], e[b - 1] + 1.0);
+  for (int b = n - 2; b >= 1; --b) e[b] = std::min(e[b], e[b + 1] - 1.0);
+  return e;
+}
+
+int blended_last_frame(std::span<const int> frames, std::span<const double> weights, int performers,
+                       int segments) {
+  const size_t first = frames.size() - static_cast<size_t>(performers);
+  double x = 0.0;
+  for (int k = 0; k < performers; ++k) x += weights[first + k] * frames[first + k];
+  return std::max(static_cast<int>(std::lround(x)), segments);
+}
+
+// --- Setup ---
+
+Result<SynthesisSetup> synthesis_setup(const Analysis& a) {
+  SynthesisSetup s;
+  s.performers = static_cast<int>(a.performers.size());
+  s.reference = a.reference;
+  if (s.performers < 2) return Error{"", 0, "synthesis needs at least two analysed performers"};
+  const bool per_part = a.limbs.size() == kLimbParts.size();
+  std::vector<const TimelineSegmentation*> segs = {&a.body};
+  if (per_part)
+    for (const TimelineSegmentation& l : a.limbs) segs.push_back(&l);
+  for (const TimelineSegmentation* seg : segs) {
+    auto c = correspond(a, *seg);
+    if (!c) return c.error();
+    s.lists.push_back(std::move(c.value()));
+  }
+  const PerformerAnalysis& ref = a.performers[a.reference];
+  s.list_of_joint = joint_lists(ref, per_part);
+  s.joints_of_list.resize(s.lists.size());
+  for (int j = 0; j < ref.motion.joint_count(); ++j)
+    s.joints_of_list[s.list_of_joint[j]].push_back(j);
+  if (Status st = match_joints(a, s); !st) return st.error();
+  if (Status st = check_decompositions(a, s); !st) return st.error();
+  s.translations = !ref.motion.translations.empty();
+  s.shape.performers = s.performers;
+  s.shape.body_segments = s.lists[0].segment_count();
+  for (size_t l = 1; l < s.lists.size(); ++l)
+    s.shape.limb_segments.push_back(s.lists[l].segment_count());
+  return s;
+}
+
+Result<RatioShape> ratio_shape(const Analysis& analysis) {
+  auto s = synthesis_setup(analysis);
+  if (!s) return s.error();
+  return s->shape;
+}
+
+// --- Synthesiser ---
+
+Synthesiser::Synthesiser(const Analysis& analysis, SynthesisSetup setup)
+    : analysis_(&analysis), setup_(std::move(setup)) {
+  const Motion& ref = analysis.performers[setup_.reference].motion;
+  motion_.skeleton = ref.skeleton;
+  motion_.frame_time = ref.frame_time;
+  animated_.assign(ref.joint_count(), 0);
+  for (int j = 1; j < ref.joint_count(); ++j)
+    animated_[j] = setup_.translations && ref.skeleton.has_position_channels(j);
+  scratch_.resize(setup_.performers);
+}
+
+Result<Synthesiser> Synthesiser::create(const Analysis& analysis, const BlendRatios& ratios) {
+  auto setup = synthesis_setup(analysis);
+  if (!setup) return setup.error();
+  if (std::string p = validate_ratios(ratios, setup->shape); !p.empty()) return Error{"", 0, p};
+  Synthesiser s(analysis, std::move(setup.value()));
+  s.ratios_ = ratios;
+  s.frames_ = s.blended_frames(ratios);
+  s.resize_frames(static_cast<int>(s.frames_[0].back()) + 1);
+  s.keys_.resize(s.motion_.joint_count());
+  for (size_t l = 0; l < s.setup_.lists.size(); ++l) {
+    const int boundaries = s.setup_.lists[l].boundary_count();
+    for (int j : s.setup_.joints_of_list[l]) s.keys_[j].resize(boundaries);
+    for (int b = 0; b < boundaries; ++b) s.blend_keys(static_cast<int>(l), b);
+  }
+  for (size_t l = 0; l < s.setup_.lists.size(); ++l)
+    for (int seg = 0; seg < s.setup_.lists[l].segment_count(); ++seg)
+      s.evaluate_segment(static_cast<int>(l), seg, true);
+  s.work_.resized = true;
+  return s;
+}
+
+std::vector<std::vector<double>> Synthesiser::blended_frames(const BlendRatios& r) const {
+  const int k = setup_.performers;
+  int segments = 0;
+  for (const CorrespondingBoundaries& c : setup_.lists)
+    segments = std::max(segments, c.segment_count());
+  const int last = blended_last_frame(setup_.lists[0].frames, r.body.stop_time, k, segments);
+  std::vector<std::vector<double>> out;
+  for (size_t l = 0; l < setup_.lists.size(); ++l)
+    out.push_back(blend_boundary_frames(setup_.lists[l].frames,
+                                        list_ratios(r, static_cast<int>(l)).stop_time, k, last));
+  return out;
+}
+
+Status Synthesiser::update(const BlendRatios& ratios) {
+  if (std::string p = validate_ratios(ratios, setup_.shape); !p.empty()) return Error{"", 0, p};
+  work_ = {};
+  const BlendRatios old = std::move(ratios_);
+  ratios_ = ratios;
+  const std::vector<std::vector<double>> old_frames = std::move(frames_);
+  frames_ = blended_frames(ratios);
+  const int frame_count = static_cast<int>(frames_[0].back()) + 1;
+  if (frame_count != motion_.frame_count) {
+    resize_frames(frame_count);
+    work_.resized = true;
+  }
+  const bool gain_changed = old.style_gain != ratios.style_gain;
+  const int k = setup_.performers;
+  for (size_t l = 0; l < setup_.lists.size(); ++l) {
+    const int list = static_cast<int>(l);
+    const ListRatios& before = list_ratios(old, list);
+    const ListRatios& now = list_ratios(ratios_, list);
+    const int boundaries = setup_.lists[l].boundary_count();
+    std::vector<char> pose(boundaries), moved(boundaries);
+    for (int b = 0; b < boundaries; ++b) {
+      pose[b] = !std::ranges::equal(entry_weights(before.stop_pose, b, k),
+                                    entry_weights(now.stop_pose, b, k));
+      moved[b] = old_frames[l][b] != frames_[l][b];
+      if (pose[b] || moved[b]) blend_keys(list, b);
+    }
+    for (int s = 0; s + 1 < boundaries; ++s) {
+      const bool style =
+          gain_changed || moved[s] || moved[s + 1] ||
+          !std::ranges::equal(entry_weights(before.style, s, k), entry_weights(now.style, s, k));
+      if (style || pose[s] || pose[s + 1]) evaluate_segment(list, s, style);
+    }
+  }
+  return Ok{};
+}
+
+void Synthesiser::resize_frames(int frame_count) {
+  const size_t n = static_cast<size_t>(frame_count) * motion_.joint_count();
+  motion_.frame_count = frame_count;
+  motion_.rotations.resize(n, Quat::Identity());
+  motion_.root_positions.resize(frame_count, Vec3::Zero());
+  if (setup_.translations) motion_.translations.resize(n, Vec3::Zero());
+  style_.resize(n, Quat::Identity());
+  translation_style_.resize(n, Vec3::Zero());
+}
+
+void Synthesiser::blend_keys(int list, int b) {
+  const int k_count = setup_.performers;
+  const int joints = motion_.joint_count();
+  const CorrespondingBoundaries& c = setup_.lists[list];
+  const std::span<const double> w = entry_weights(list_ratios(ratios_, list).stop_pose, b, k_count);
+  std::vector<Quat> tilts(k_count);
+  for (int j : setup_.joints_of_list[list]) {
+    BoundaryKey out;
+    out.frame = frames_[list][b];
+    out.translation = Vec3::Zero();
+    for (int k = 0; k < k_count; ++k) {
+      const size_t kj = static_cast<size_t>(k) * joints + j;
+      const Decomposition& d = analysis_->performers[k].decomposition;
+      const BoundaryKey& key =
+          d.keys[setup_.performer_joint[kj]][c.key_index[static_cast<size_t>(b) * k_count + k]];
+      scratch_[k] = key.rotation;
+      tilts[k] = key.tilt;
+      out.heading += w[k] * (key.heading + setup_.heading_offset[kj]);
+      out.translation += w[k] * key.translation;
+    }
+    if (setup_.heading_joint[j]) {
+      out.tilt = blend_rotations(tilts, w);
+      out.rotation = join_heading({out.heading, out.tilt});
+    } else {
+      out.rotation = out.tilt = blend_rotations(scratch_, w);
+    }
+    keys_[j][b] = out;
+  }
+}
+
+void Synthesiser::evaluate_segment(int list, int s, bool style) {
+  const std::vector<double>& e = frames_[list];
+  const int segments = static_cast<int>(e.size()) - 1;
+  const int t0 = s == 0 ? 0 : static_cast<int>(std::ceil(e[s]));
+  const int t1 = s + 1 == segments ? motion_.frame_count : static_cast<int>(std::ceil(e[s + 1]));
+  const std::vector<int>& joints = setup_.joints_of_list[list];
+  for (int t = t0; t < t1; ++t)
+    for (int j : joints) {
+      if (style) evaluate_style(list, s, t, j);
+      evaluate_output(s, t, j);
+    }
+  const long long n = static_cast<long long>(t1 - t0) * static_cast<long long>(joints.size());
+  work_.evaluated += n;
+  if (style) work_.styles_blended += n;
+}
+
+void Synthesiser::evaluate_style(int list, int s, int t, int j) {
+  const int k_count = setup_.performers;
+  const int joints = motion_.joint_count();
+  const size_t i = static_cast<size_t>(t) * joints + j;
+  const double gain = ratios_.style_gain;
+  if (gain == 0.0) {
+    style_[i] = Quat::Identity();
+    translation_style_[i] = Vec3::Zero();
+    return;
+  }
+  const CorrespondingBoundaries& c = setup_.lists[list];
+  const std::span<const double> w = entry_weights(list_ratios(ratios_, list).style, s, k_count);
+  const double e0 = frames_[list][s], e1 = frames_[list][s + 1];
+  const double dt = t - e0;
+  Vec3 translation = Vec3::Zero();
+  for (int k = 0; k < k_count; ++k) {
+    const int f0 = c.frames[static_cast<size_t>(s) * k_count + k];
+    const int f1 = c.frames[static_cast<size_t>(s + 1) * k_count + k];
+    const double x = std::clamp(f0 + dt * ((f1 - f0) / (e1 - e0)), static_cast<double>(f0),
+                                static_cast<double>(f1));
+    const StyleSample sample =
+        style_at(analysis_->performers[k].decomposition,
+                 setup_.performer_joint[static_cast<size_t>(k) * joints + j], x, f1);
+    scratch_[k] = sample.rotation;
+    translation += w[k] * sample.translation;
+  }
+  const Quat blended = blend_rotations(scratch_, w);
+  if (gain == 1.0) {
+    style_[i] = blended;
+    translation_style_[i] = translation;
+  } else {
+    style_[i] = quat_slerp_shortest(Quat::Identity(), blended, gain);
+    translation_style_[i] = gain * translation;
+  }
+}
+
+void Synthesiser::evaluate_output(int s, int t, int j) {
+  const std::vector<BoundaryKey>& keys = keys_[j];
+  const BoundaryKey& a = keys[s];
+  const BoundaryKey& b = keys[s + 1];
+  const double u = std::clamp(segment_parameter(t, a.frame, b.frame), 0.0, 1.0);
+  const size_t i = static_cast<size_t>(t) * motion_.joint_count() + j;
+  const Quat basic = basic_key_rotation(a, b, u, setup_.heading_joint[j] != 0);
+  motion_.rotations[i] = (basic * style_[i]).normalized();
+  const Vec3 translation =
+      basic_translation(a.translation, b.translation, u) + translation_style_[i];
+  if (j == 0)
+    motion_.root_positions[t] = translation;
+  else if (setup_.translations)
+    motion_.translations[i] = animated_[j] ? translation : motion_.skeleton.offsets[j];
+}
+
+Result<Motion> synthesise(const Analysis& analysis, const BlendRatios& ratios) {
+  auto s = Synthesiser::create(analysis, ratios);
+  if (!s) return s.error();
+  return s->motion();
+}
+
+}  // namespace kosei

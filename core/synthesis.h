@@ -1,0 +1,200 @@
+// Synthesis (section 4.4, NOTES "Synthesis (4.4)"): a new motion from K >= 2 analysed performers
+// and the user's ratios (blend_ratios.h).
+//
+// For every boundary list (the body's, and each limb's in per-part mode) and every boundary b:
+//  1. stop time:  e_b = sum_k w_k f_k,b, a real frame (not rounded), so the new segment between b
+//     and b + 1 lasts T_E = sum_k w_k T_k frames when both boundaries use the same weights;
+//  2. stop pose:  every joint's rotation blended by blend_rotations() (slerp on the shorter arc for
+//     K = 2), translations (the root position) by sum_k w_k p_k, and for the heading joints of the
+//     decomposition (root down to the waist) the unwrapped heading blended linearly as an angle
+//     and the tilt by blend_rotations(), so a blend of two 270-degree turns is a 270-degree turn.
+// Then every output frame t (an integer) of segment [e_s, e_s+1] and every joint:
+//  3. style: u = (t - e_s) / (e_s+1 - e_s); performer k's style is read at its own frame
+//     x_k = f_k,s + u (f_k,s+1 - f_k,s), interpolated between the two frames around it by slerp
+//     (translation styles by lerp), blended with the segment's style weights, raised to the style
+//     gain (slerp from the identity), and applied to the basic motion of the new segment:
+//         E(t) = E^B(t) * slerp(identity, blend_k(C_k'^S(t)), gain)                   (eq. 10)
+//     where E^B is basic_key_rotation() between the blended keys (decomposition.h), and the root
+//     and joint translations are E^B_p(t) + gain * sum_k w_k C_k'^S_p(t).
+//
+// Boundary frames: e_0 = 0; the last boundary of every list is the body's last stop time rounded
+// to the nearest frame (the motion ends on a frame), so the output has that many frames plus one.
+// Interior boundaries then are made strictly increasing with segments of at least one frame:
+// forward e_b = max(e_b, e_b-1 + 1), backward e_b = min(e_b, e_b+1 - 1) (and the last is at least
+// the number of segments). With every ratio in [0, 1] this only changes anything where the
+// boundaries' weights differ a lot or a performer has a zero-length segment; with extrapolated
+// ratios it keeps the blend well defined.
+//
+// Correspondence: boundary b of a list is the same segmentation boundary (timeline position) for
+// every performer. The analysis drops a performer's boundary that would repeat its previous frame
+// (boundary_frames()); synthesis restores such a boundary as a zero-length segment of that
+// performer (its style there is the boundary's, the identity), and merges boundaries that every
+// performer dropped.
+//
+// Exactness: every ratio on performer k gives back performer k's prepared motion
+// (PerformerAnalysis::motion) to rounding: e_b are then k's integer stop frames, the keys and
+// styles are k's own (a blend with weight 1 returns its input bit for bit), so the output is
+// recompose() of k's decomposition.
+//
+// The output skeleton, frame time and channel layout are the reference performer's prepared
+// motion's (the reference skeleton after link-length normalisation); other performers' joints are
+// matched by name.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/analysis.h"
+#include "core/blend_ratios.h"
+#include "core/decomposition.h"
+#include "core/motion.h"
+#include "core/result.h"
+
+namespace kosei {
+
+// --- Blending formulas --------------------------------------------------------------------------
+
+// The weighted blend of unit rotations q_k with weights w_k summing to 1 (any sign: extrapolation).
+// Base m = the rotation with the largest weight (the first of equals); for K = 2 the result is
+// m * exp(w_o log(m^-1 q_o)) with the log on the shorter arc, which is exactly
+// slerp_shortest(m, q_o, w_o); a weight of 1 returns that rotation bit for bit. For K > 2 it
+// iterates m <- m * exp(sum_k w_k log(m^-1 q_k)) (each log on the shorter arc: the hemisphere
+// flip) until the step is below 1e-13 rad or after 32 steps: the weighted Karcher mean, which
+// does not depend on the base and reduces to slerp when only two weights are non-zero.
+// Preconditions: q.size() == w.size() >= 1.
+Quat blend_rotations(std::span<const Quat> q, std::span<const double> w);
+
+// Blended boundary frames of one list: e_b = sum_k w_k,b frames[b][k], then the rules above with
+// `last` as the last boundary (its own weights ignored). frames is boundaries x K (entry-major),
+// weights likewise. Preconditions: at least 2 boundaries, last >= boundaries - 1.
+std::vector<double> blend_boundary_frames(std::span<const int> frames,
+                                          std::span<const double> weights, int performers,
+                                          int last);
+
+// The output's last frame: the body's last stop time blended and rounded, at least `segments`
+// (the largest segment count of any list). frames and weights as above for the body's list.
+int blended_last_frame(std::span<const int> frames, std::span<const double> weights, int performers,
+                       int segments);
+
+// --- Correspondence -----------------------------------------------------------------------------
+
+// One boundary list's correspondence across the performers.
+struct CorrespondingBoundaries {
+  int performers = 0;
+  // Boundary b's frame of performer k at [b * K + k]: per performer non-decreasing, 0 first and
+  // its last frame last; no two consecutive boundaries equal for every performer.
+  std::vector<int> frames;
+  // The index of that boundary among performer k's own boundary keys (Decomposition::keys of the
+  // list's joints), same layout.
+  std::vector<int> key_index;
+  int boundary_count() const {
+    return performers > 0 ? static_cast<int>(frames.size()) / performers : 0;
+  }
+  int segment_count() const { return boundary_count() - 1; }
+};
+
+// What synthesis reads from an analysis besides the decompositions, gathered once.
+struct SynthesisSetup {
+  int performers = 0;
+  int reference = 0;
+  // [0]: the body's list; in per-part mode then one per kLimbParts entry.
+  std::vector<CorrespondingBoundaries> lists;
+  // Per output joint (the reference's joint order): its list.
+  std::vector<int> list_of_joint;
+  // Per list: its output joints, increasing.
+  std::vector<std::vector<int>> joints_of_list;
+  // [k * J + j]: the joint of performer k with the name of output joint j.
+  std::vector<int> performer_joint;
+  // [k * J + j]: a multiple of 2 pi added to performer k's headings of heading joint j, so that
+  // its first boundary's heading lies within pi of the reference's (0 for the reference and for
+  // joints without heading).
+  std::vector<double> heading_offset;
+  std::vector<std::uint8_t> heading_joint;  // per output joint, from the reference's decomposition
+  bool translations = false;                // the output animates joint translations
+  RatioShape shape;
+};
+
+// Builds the setup. Errors: performers whose joints do not match the reference's by name, whose
+// decomposition does not match their boundary lists or whose heading joints differ, boundary
+// lists that cannot be put into correspondence (the analysis changed).
+Result<SynthesisSetup> synthesis_setup(const Analysis& analysis);
+
+// The shape of the ratios an analysis takes (synthesis_setup(analysis)->shape).
+Result<RatioShape> ratio_shape(const Analysis& analysis);
+
+// --- Synthesis ----------------------------------------------------------------------------------
+
+// The blend of `analysis` with `ratios` (see above). Errors: synthesis_setup() errors, and
+// validate_ratios() against the analysis's shape.
+Result<Motion> synthesise(const Analysis& analysis, const BlendRatios& ratios);
+
+// Synthesis kept up to date under ratio changes, for interactive editing: holds the blended
+// boundary frames, the blended keys, the blended (gained) styles and the output, and update()
+// recomputes only the frames whose inputs changed. Every output value of frame t and joint j is
+// the same pure function of (its segment's two boundary frames and keys, its style weights, the
+// gain), so an update gives bit for bit the motion synthesise() gives for the new ratios.
+//
+// What a change recomputes, in the lists (and so the joints) it belongs to:
+//  * stop pose at boundary b: the keys at b, then the basic motion of segments b - 1 and b (the
+//    cached styles are kept: they do not depend on poses);
+//  * style of segment s, or the gain (every segment): the style and output of those segments;
+//  * stop time of boundary b: the segments on either side of every boundary whose clamped frame
+//    moved (b, and neighbours pushed by the minimum segment length). Stop times are absolute
+//    frames, so later segments do not move. Only the body's last stop time changes the output's
+//    length: the arrays are then cut or extended at the end (frame-major, earlier frames stay in
+//    place) and the last segment of every list is recomputed.
+// The Analysis must outlive the Synthesiser and stay unchanged.
+class Synthesiser {
+ public:
+  // How much the last create() or update() computed.
+  struct Work {
+    long long evaluated = 0;       // (frame, joint) outputs recomputed
+    long long styles_blended = 0;  // of which also their style recomputed
+    bool resized = false;          // the frame count changed
+  };
+
+  // Synthesises `ratios` in full. Errors as synthesise().
+  static Result<Synthesiser> create(const Analysis& analysis, const BlendRatios& ratios);
+
+  // Moves to `ratios`, recomputing what changed since the current ratios (see above). On error
+  // (validate_ratios() fails) the state is unchanged.
+  Status update(const BlendRatios& ratios);
+
+  const Motion& motion() const { return motion_; }
+  const BlendRatios& ratios() const { return ratios_; }
+  const SynthesisSetup& setup() const { return setup_; }
+  // The blended boundary frames of list `list` (index into setup().lists): strictly increasing,
+  // 0 first, motion().frame_count - 1 last.
+  const std::vector<double>& boundary_frames(int list) const { return frames_[list]; }
+  // Per output joint, its blended stop poses at its list's boundary_frames() (BoundaryKey::frame
+  // set to them): the keys of a Decomposition of the output.
+  const std::vector<std::vector<BoundaryKey>>& keys() const { return keys_; }
+  const Work& last_work() const { return work_; }
+
+ private:
+  Synthesiser(const Analysis& analysis, SynthesisSetup setup);
+  // Blends the keys of list `list` at boundary b for all its joints.
+  void blend_keys(int list, int b);
+  // Recomputes the output of segment s of list `list` (and its styles first when `style`).
+  void evaluate_segment(int list, int s, bool style);
+  void evaluate_style(int list, int s, int t, int j);
+  void evaluate_output(int s, int t, int j);
+  // The blended boundary frames of every list for `ratios`.
+  std::vector<std::vector<double>> blended_frames(const BlendRatios& ratios) const;
+  void resize_frames(int frame_count);
+
+  const Analysis* analysis_ = nullptr;
+  SynthesisSetup setup_;
+  BlendRatios ratios_;
+  std::vector<std::vector<double>> frames_;     // per list
+  std::vector<std::vector<BoundaryKey>> keys_;  // per output joint
+  std::vector<Quat> style_;                     // frames x joints: blended style after the gain
+  std::vector<Vec3> translation_style_;         // frames x joints: after the gain (joint 0: root)
+  Motion motion_;
+  std::vector<std::uint8_t> animated_;  // per output joint: its translation is animated
+  std::vector<Quat> scratch_;           // one rotation per performer
+  Work work_;
+};
+
+}  // namespace kosei

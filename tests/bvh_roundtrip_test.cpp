@@ -13,16 +13,7 @@ namespace kosei {
 namespace {
 
 // Vertical extent of the joints, the largest over all frames (max over frames of max y - min y).
-double height(const Motion& m) {
-  double h = 0.0;
-  for (int f = 0; f < m.frame_count; ++f) {
-    const auto p = world_positions(m, f);
-    double lo = p[0].y(), hi = p[0].y();
-    for (const Vec3& v : p) lo = std::min(lo, v.y()), hi = std::max(hi, v.y());
-    h = std::max(h, hi - lo);
-  }
-  return h;
-}
+double height(const Motion& m) { return testing::vertical_extent(m); }
 
 // Largest distance between corresponding world joint and End Site positions. Joints of `b` are
 // matched to `a` by name (the exporter may reorder joints into depth-first order).

@@ -13,14 +13,9 @@
 namespace kosei {
 namespace {
 
-const std::vector<Channel> kRot = {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation};
-const std::vector<Channel> kAll = {Channel::Xposition, Channel::Yposition, Channel::Zposition,
-                                   Channel::Zrotation, Channel::Xrotation, Channel::Yrotation};
-
-const std::array<DemoPerformer, 2>& demo_pair() {
-  static const std::array<DemoPerformer, 2> pair = generate_demo_pair();
-  return pair;
-}
+const std::vector<Channel>& kRot = testing::kRotationChannels;
+const std::vector<Channel>& kAll = testing::kAllChannels;
+const auto& demo_pair = testing::cached_demo_pair;
 
 // The angle of the rotation between a and b, accurate for tiny angles (acos of the dot is not).
 double rotation_error(const Quat& a, const Quat& b) {

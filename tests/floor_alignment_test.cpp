@@ -5,18 +5,14 @@
 #include <cmath>
 
 #include "core/demo.h"
+#include "tests/test_data.h"
 
 namespace kosei {
 namespace {
 
-const std::vector<Channel> kRot = {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation};
-const std::vector<Channel> kAll = {Channel::Xposition, Channel::Yposition, Channel::Zposition,
-                                   Channel::Zrotation, Channel::Xrotation, Channel::Yrotation};
-
-const std::array<DemoPerformer, 2>& demo_pair() {
-  static const std::array<DemoPerformer, 2> pair = generate_demo_pair();
-  return pair;
-}
+const std::vector<Channel>& kRot = testing::kRotationChannels;
+const std::vector<Channel>& kAll = testing::kAllChannels;
+const auto& demo_pair = testing::cached_demo_pair;
 
 // CMU ASF-style legs: LHipJoint and RHipJoint have zero offsets, so the hips are only apart one
 // joint further down. Faces +Z, left = +X.

@@ -35,4 +35,26 @@ std::filesystem::path temp_dir(const std::string& tag) {
   return dir;
 }
 
+const std::vector<Channel> kRotationChannels = {Channel::Zrotation, Channel::Xrotation,
+                                                Channel::Yrotation};
+const std::vector<Channel> kAllChannels = {Channel::Xposition, Channel::Yposition,
+                                           Channel::Zposition, Channel::Zrotation,
+                                           Channel::Xrotation, Channel::Yrotation};
+
+const std::array<DemoPerformer, 2>& cached_demo_pair() {
+  static const std::array<DemoPerformer, 2> pair = generate_demo_pair();
+  return pair;
+}
+
+double vertical_extent(const Motion& m) {
+  double h = 0.0;
+  for (int f = 0; f < m.frame_count; ++f) {
+    const auto p = world_positions(m, f);
+    double lo = p[0].y(), hi = p[0].y();
+    for (const Vec3& v : p) lo = std::min(lo, v.y()), hi = std::max(hi, v.y());
+    h = std::max(h, hi - lo);
+  }
+  return h;
+}
+
 }  // namespace kosei::testing

@@ -4,9 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "core/demo.h"
+#include "core/motion.h"
 
 namespace kosei::testing {
 
@@ -18,6 +22,17 @@ std::vector<std::string> shared_bvh_files();
 bool in_ci();
 // A fresh empty temporary directory for one test (removed by the OS eventually, not by us).
 std::filesystem::path temp_dir(const std::string& tag);
+
+// BVH channel layouts used by hand-built test skeletons: three rotations (CMU order) and
+// six channels (positions, then rotations).
+extern const std::vector<Channel> kRotationChannels;
+extern const std::vector<Channel> kAllChannels;
+
+// The default demo pair, generated once per test process.
+const std::array<DemoPerformer, 2>& cached_demo_pair();
+
+// The largest vertical extent of the joints over all frames (a simple height for tolerances).
+double vertical_extent(const Motion& motion);
 
 }  // namespace kosei::testing
 

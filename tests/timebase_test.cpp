@@ -145,16 +145,7 @@ TEST(Timebase, DownToThirtyAndBackToOneTwentyIsCloseForSmoothMotion) {
   EXPECT_GT(e.worst, 1e-5);  // the in-between frames really were interpolated
 }
 
-double height(const Motion& m) {
-  double h = 0.0;
-  for (int f = 0; f < m.frame_count; ++f) {
-    const auto p = world_positions(m, f);
-    double lo = p[0].y(), hi = p[0].y();
-    for (const Vec3& v : p) lo = std::min(lo, v.y()), hi = std::max(hi, v.y());
-    h = std::max(h, hi - lo);
-  }
-  return h;
-}
+double height(const Motion& m) { return testing::vertical_extent(m); }
 
 // Real capture is jittery (the salsa hip turns up to 57 degrees in one 1/120 s frame), so single
 // in-between frames can be far off; the frames kept at 30 fps must come back exactly and the

@@ -7,7 +7,7 @@
 namespace kosei::cli {
 
 namespace {
-constexpr const char* kUsage = "usage: kosei-cli convert IN OUT   (formats: .bvh)\n";
+constexpr const char* kUsage = "usage: kosei-cli convert IN OUT   (formats: .bvh, .gltf, .glb)\n";
 }
 
 int run_convert(const std::vector<std::string>& raw) {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -170,6 +171,7 @@ class Reader {
     return out;
   }
 
+  // Rest transform of node `node` (a valid index): its TRS, or its matrix decomposed.
   Result<Trs> node_trs(int node) const {
     const tinygltf::Node& n = model_.nodes[node];
     const std::string label = "node " + std::to_string(node);
@@ -208,10 +210,16 @@ class Reader {
         if (parent[c] >= 0) return fail("node " + std::to_string(c) + " has two parents");
         parent[c] = p;
       }
+    // Walk up from every node, marking the path; meeting the path itself again means a loop.
+    std::vector<int> state(count, 0);  // 0 unseen, 1 on the current path, 2 reaches a root
     for (int n = 0; n < count; ++n) {
-      int steps = 0;
-      for (int a = parent[n]; a >= 0; a = parent[a])
-        if (++steps > count) return fail("node " + std::to_string(n) + " is part of a loop");
+      int a = n;
+      while (a >= 0 && state[a] == 0) {
+        state[a] = 1;
+        a = parent[a];
+      }
+      if (a >= 0 && state[a] == 1) return fail("node " + std::to_string(a) + " is part of a loop");
+      for (a = n; a >= 0 && state[a] == 1; a = parent[a]) state[a] = 2;
     }
     return parent;
   }
@@ -388,12 +396,15 @@ JointSet make_joint_set(const Model& model, const std::vector<int>& seeds, int r
   return set;
 }
 
-// Joint names: node names, made non-empty and unique.
+// Joint names: node names with white space replaced by '_' (BVH names are single words), made
+// non-empty and unique.
 std::vector<std::string> joint_names(const Model& model, const JointSet& set) {
   std::vector<std::string> names;
   for (int n : set.nodes) {
     std::string name =
         model.nodes[n].name.empty() ? "node" + std::to_string(n) : model.nodes[n].name;
+    for (char& c : name)
+      if (std::isspace(static_cast<unsigned char>(c))) c = '_';
     while (std::find(names.begin(), names.end(), name) != names.end())
       name += "_" + std::to_string(n);
     names.push_back(std::move(name));

@@ -5,8 +5,9 @@
 // * Joints: the first skin's joints; without a skin, the nodes that the first animation targets
 //   (translation, rotation or scale). Nodes between them and their lowest common ancestor are
 //   added, so the hierarchy is connected; that ancestor is the root joint. Joints are ordered
-//   depth-first (parent before child, siblings in glTF order). Names are the node names ("node<i>"
-//   for an unnamed node; a repeated name gets "_<i>" appended).
+//   depth-first (parent before child, siblings in glTF order). Names are the node names with
+//   white space replaced by '_' ("node<i>" for an unnamed node; a repeated name gets "_<i>"
+//   appended). Channels that target other nodes, and animations after the first, are ignored.
 // * Rest offsets are the nodes' translations (TRS or matrix). A leaf child node that is not a
 //   joint and holds no mesh, camera or skin is the joint's End Site (the first one if several).
 // * The static transform of the nodes above the root joint is folded into the root (uniform scale

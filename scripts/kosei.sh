@@ -15,18 +15,29 @@ packages=(
   libglfw3-dev libimgui-dev libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0
   libgtest-dev libbenchmark-dev
 )
+# Node.js runs the glTF validator the tests use. These count as present when the commands are:
+# NodeSource's nodejs package bundles npm and conflicts with Debian's npm package.
+node_packages=(nodejs npm)
 
 install_packages() {
   local missing=()
   for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
+  command -v node >/dev/null && command -v npm >/dev/null || missing+=("${node_packages[@]}")
   [ ${#missing[@]} -eq 0 ] && return 0
   echo "kosei: installing Debian packages: ${missing[*]}"
   local sudo=()
   [ "$(id -u)" -eq 0 ] || sudo=(sudo)
   "${sudo[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+# The Khronos glTF validator (npm package gltf-validator, pinned by tests/tools/package-lock.json).
+install_test_tools() {
+  [ -d "$here/tests/tools/node_modules/gltf-validator" ] && return 0
+  echo "kosei: installing the glTF validator (npm ci in tests/tools)"
+  (cd "$here/tests/tools" && npm ci --no-audit --no-fund)
 }
 
 configure_and_build() {
@@ -44,6 +55,7 @@ case "$cmd" in
     ;;
   test)
     install_packages
+    install_test_tools
     configure_and_build
     ctest --test-dir "$build" --output-on-failure -j "$jobs"
     ;;

@@ -26,8 +26,7 @@ namespace {
 using nlohmann::json;
 
 const std::array<DemoPerformer, 2>& demo_pair() {
-  static const std::array<DemoPerformer, 2> pair = generate_demo_pair();
-  return pair;
+  return testing::cached_demo_pair();
 }
 
 // ---- An independent reader of exported files ------------------------------------------------
@@ -272,7 +271,9 @@ TEST(GltfExport, AnimatesEveryJointWithContinuousQuaternionsAndIncreasingTimes) 
     ASSERT_EQ(times.size(), static_cast<size_t>(m.frame_count));
     for (int k = 0; k < m.frame_count; ++k) {
       EXPECT_EQ(times[k], static_cast<float>(k * m.frame_time));
-      if (k > 0) ASSERT_GT(times[k], times[k - 1]);
+      if (k > 0) {
+        ASSERT_GT(times[k], times[k - 1]);
+      }
     }
     const json& input = f.doc["accessors"][sampler["input"].get<int>()];
     EXPECT_EQ(input["min"][0], times.front());
@@ -300,6 +301,30 @@ TEST(GltfExport, AnimatesEveryJointWithContinuousQuaternionsAndIncreasingTimes) 
     EXPECT_EQ(rotation_channels[j], 1) << m.skeleton.names[j];
     EXPECT_EQ(translation_channels[j], j == 0 ? 1 : 0) << m.skeleton.names[j];
   }
+}
+
+// Motions may store q and -q on alternate frames (the same rotation); linear interpolation of
+// such keys would swing the long way round, so the exporter flips them onto one hemisphere.
+TEST(GltfExport, MakesQuaternionSignsContinuous) {
+  Motion m = demo_pair()[0].motion;
+  for (int f = 1; f < m.frame_count; f += 2)
+    for (Quat& q : m.pose(f)) q = Quat(-q.coeffs());
+  const auto bytes = gltf_file_bytes(m, GltfContainer::Glb);
+  ASSERT_TRUE(bytes.ok()) << bytes.error().what();
+  const GltfFile f = decode(*bytes, GltfContainer::Glb);
+  const json& anim = f.doc["animations"][0];
+  int rotations = 0;
+  for (const json& ch : anim["channels"]) {
+    if (ch["target"]["path"] != "rotation") continue;
+    ++rotations;
+    const std::vector<double> q = values(f, anim["samplers"][ch["sampler"].get<int>()]["output"]);
+    for (size_t k = 4; k < q.size(); k += 4) {
+      const double dot =
+          q[k] * q[k - 4] + q[k + 1] * q[k - 3] + q[k + 2] * q[k - 2] + q[k + 3] * q[k - 1];
+      ASSERT_GE(dot, 0.0) << "node " << ch["target"]["node"] << " key " << k / 4;
+    }
+  }
+  EXPECT_EQ(rotations, m.joint_count());
 }
 
 TEST(GltfExport, AlignsBufferViewsAndBoundsPositions) {

@@ -90,7 +90,8 @@ std::vector<std::string> shared_files_or_skip() {
 
 TEST(GltfImport, RoundTripsTheDemoPair) {
   const auto dir = testing::temp_dir("gltf-import");
-  for (const DemoPerformer& p : generate_demo_pair()) expect_round_trip(p.motion, dir, p.name);
+  for (const DemoPerformer& p : testing::cached_demo_pair())
+    expect_round_trip(p.motion, dir, p.name);
 }
 
 TEST(GltfImport, RoundTripsEverySharedBvhFile) {
@@ -140,10 +141,11 @@ TEST(GltfImport, ConvertsBvhToGlbAndBackThroughMotionIo) {
 
 TEST(GltfImport, MotionIoDispatchesGltfExtensionsCaseInsensitively) {
   const auto dir = testing::temp_dir("gltf-io");
-  const Motion& m = generate_demo_pair()[0].motion;
+  const Motion& m = testing::cached_demo_pair()[0].motion;
   for (const char* name : {"a.GLB", "b.Gltf"}) {
     const std::string path = (dir / name).string();
-    ASSERT_TRUE(save_motion(m, path).ok());
+    const Status saved = save_motion(m, path);
+    ASSERT_TRUE(saved.ok()) << saved.error().what();
     const auto back = load_motion(path);
     ASSERT_TRUE(back.ok()) << back.error().what();
     EXPECT_EQ(back->frame_count, m.frame_count);
@@ -214,8 +216,9 @@ struct Doc {
 
   std::string text() const {
     json out = j;
-    out["buffers"] = {{{"byteLength", bin.size()},
-                       {"uri", "data:application/octet-stream;base64," + base64(bin)}}};
+    if (!bin.empty())
+      out["buffers"] = {{{"byteLength", bin.size()},
+                         {"uri", "data:application/octet-stream;base64," + base64(bin)}}};
     return out.dump();
   }
 
@@ -282,6 +285,27 @@ TEST(GltfImport, RejectsMalformedAccessorsWithoutCrashing) {
   unknown.j["animations"][0]["samplers"][0]["interpolation"] = "BEZIER";
   EXPECT_FALSE(unknown.parse().ok());
   EXPECT_TRUE(d.parse().ok());
+}
+
+TEST(GltfImport, RejectsNodeLoopsAndSharedChildren) {
+  Doc loop;
+  const int a = loop.node("a"), b = loop.node("b"), c = loop.node("c");
+  loop.child(c, a);
+  loop.child(a, b);
+  loop.child(b, a);
+  loop.channel(a, "rotation", {0.0f}, quat_keys({Quat::Identity()}));
+  auto r = loop.parse();
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("two parents"), std::string::npos) << r.error().what();
+
+  Doc cycle;
+  const int x = cycle.node("x"), y = cycle.node("y");
+  cycle.child(x, y);
+  cycle.child(y, x);
+  cycle.channel(x, "rotation", {0.0f}, quat_keys({Quat::Identity()}));
+  r = cycle.parse();
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("loop"), std::string::npos) << r.error().what();
 }
 
 // Skin joints listed child first are reordered depth-first; joints without a channel keep their
@@ -354,6 +378,20 @@ TEST(GltfImport, WithoutSkinUsesTheAnimatedHierarchyAndFoldsTheTransformAbove) {
   EXPECT_LT((m.skeleton.offsets[1] - Vec3(0.0, 0.2, 0.0)).norm(), 1e-12);
   const auto world = world_positions(m, 0);
   EXPECT_LT((world[2] - Vec3(1.0, 1.5, 0.0)).norm(), 1e-12);
+}
+
+TEST(GltfImport, MakesJointNamesNonEmptyUniqueAndSingleWords) {
+  Doc d;
+  const int root = d.node("left arm");
+  const int b = d.node("");
+  const int c = d.node("left arm");
+  d.child(root, b);
+  d.child(root, c);
+  d.j["skins"] = {{{"joints", {root, b, c}}}};
+  d.channel(root, "rotation", {0.0f}, quat_keys({Quat::Identity()}));
+  const auto m = d.parse();
+  ASSERT_TRUE(m.ok()) << m.error().what();
+  EXPECT_EQ(m->skeleton.names, (std::vector<std::string>{"left_arm", "node1", "left_arm_2"}));
 }
 
 TEST(GltfImport, RejectsScaledJoints) {
@@ -455,6 +493,31 @@ TEST(GltfImport, SamplesCubicSplinesWithTheirTangents) {
     const double t = f / 30.0;
     EXPECT_NEAR(m->root_positions[f].x(), t * t * t, 1e-5) << "frame " << f;
   }
+}
+
+TEST(GltfImport, AppliesSparseAccessorValues) {
+  Doc d;
+  const int a = d.node("a");
+  d.channel(a, "translation", {0.0f, 1.0f, 2.0f}, {0, 0, 0, 0, 0, 0, 0, 0, 0});
+  // Replace element 1 of the output accessor (index 1) by (4, 5, 6).
+  const std::uint32_t index = 1;
+  const size_t index_view = d.j["bufferViews"].size();
+  d.j["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", d.bin.size()}, {"byteLength", 4}});
+  d.bin.append(reinterpret_cast<const char*>(&index), 4);
+  const float value[] = {4, 5, 6};
+  d.j["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", d.bin.size()}, {"byteLength", 12}});
+  d.bin.append(reinterpret_cast<const char*>(value), sizeof value);
+  d.j["accessors"][1]["sparse"] = {
+      {"count", 1},
+      {"indices", {{"bufferView", index_view}, {"componentType", 5125}}},
+      {"values", {{"bufferView", index_view + 1}}}};
+  const auto m = d.parse();
+  ASSERT_TRUE(m.ok()) << m.error().what();
+  EXPECT_EQ(m->root_positions[0], Vec3::Zero());
+  EXPECT_EQ(m->root_positions[1], Vec3(4, 5, 6));
+  EXPECT_EQ(m->root_positions[2], Vec3::Zero());
+  d.j["accessors"][1]["sparse"]["count"] = 2;  // more than its buffer views hold
+  EXPECT_FALSE(d.parse().ok());
 }
 
 TEST(GltfImport, LoadsExternalBuffersNextToTheFile) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <glm/glm.hpp>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,8 @@
 #include "render/camera.h"
 
 namespace kosei {
+
+struct Analysis;  // core/analysis.h
 
 struct Performer {
   std::string name;             // shown in the UI and above the performer's head
@@ -46,7 +49,8 @@ struct ViewOptions {
   bool show_shadows = true;
   bool show_trails = true;
   bool show_labels = true;
-  bool follow = false;  // the camera target moves with the performers (long walks)
+  bool show_graphs = true;  // the analysis graphs along the bottom (G toggles)
+  bool follow = false;      // the camera target moves with the performers (long walks)
   float trail_seconds = 0.8f;
   float bone_thickness = 1.0f;  // multiplier on the default bone radius
 };
@@ -56,6 +60,36 @@ struct Requests {
   bool frame_camera = true;  // fit the camera to all performers (set at start)
   bool relayout = true;      // recompute lanes (after toggling side-by-side or a unit)
   bool remirror = false;     // recompute shown motions after a mirror checkbox changed
+};
+
+// The analysis options the user edits (the rest of core's AnalysisOptions keep their defaults).
+// Mirroring comes from each Performer's `mirrored`; the analysis reads the originals.
+struct AnalysisSettings {
+  int effector = 3;                   // BodyPart (default LeftHand, the paper's choice)
+  double alpha = 0.5;                 // DTW diagonal discount
+  double beta = 1.0 / (0.15 * 0.15);  // DTW sharpness (core kDtwDefaultBeta)
+  int gaussians = 0;                  // number of Gaussians, 0 = automatic (BIC)
+  double smoothing_s = 1.0 / 60.0;    // velocity smoothing sigma in seconds
+  int reference = 0;                  // reference performer
+  bool operator==(const AnalysisSettings&) const = default;
+};
+
+// What the analysis runner reports to the UI.
+struct AnalysisStatus {
+  bool running = false;
+  double elapsed_s = 0.0;             // of the running analysis, or of the last finished one
+  std::string error;                  // the last run's error ("" = none)
+  std::vector<std::string> warnings;  // the last finished analysis's warnings
+};
+
+// The analysis shown in the graphs: the latest finished result (null until the first finishes)
+// and the UI's hover state.
+struct AnalysisView {
+  AnalysisSettings settings;
+  AnalysisStatus status;
+  std::shared_ptr<const Analysis> result;
+  bool editing = false;      // an option is being dragged: the runner waits for the release
+  int hovered_segment = -1;  // segment index under the mouse in a graph, -1 = none
 };
 
 struct FrameStats {
@@ -71,6 +105,7 @@ struct AppState {
   OrbitCamera camera;
   glm::vec3 follow_anchor{0.0f};  // performers' centre when the camera last followed them
   Requests requests;
+  AnalysisView analysis;
   FrameStats stats;
 };
 

@@ -53,7 +53,7 @@ const char* usage_text() {
          "  -h, --help          show this help\n"
          "mouse: left drag orbits, middle or shift+left drag pans, wheel zooms.\n"
          "keys: Space play/pause, Left/Right step one frame, Home go to the start,\n"
-         "      Tab show/hide the scene panel.\n";
+         "      Tab show/hide the scene panel, G show/hide the analysis graphs.\n";
 }
 
 Result<Options> parse_options(const std::vector<std::string>& args) {

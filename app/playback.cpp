@@ -5,8 +5,8 @@
 
 namespace kosei {
 
-Timeline make_timeline(const std::vector<Performer>& performers) {
-  Timeline timeline;
+PlaybackTimeline make_timeline(const std::vector<Performer>& performers) {
+  PlaybackTimeline timeline;
   if (performers.empty()) return timeline;
   timeline.frame_time = performers.front().motion.frame_time;
   for (const Performer& p : performers) {
@@ -22,7 +22,7 @@ namespace {
 
 // Brings `t` back onto the timeline; the loop period includes the last frame's own duration, so
 // the last frame is shown as long as every other.
-double wrap_time(const Playback& playback, const Timeline& timeline, double t) {
+double wrap_time(const Playback& playback, const PlaybackTimeline& timeline, double t) {
   if (timeline.duration <= 0.0) return 0.0;
   const double period = timeline.duration + timeline.frame_time;
   if (playback.loop) {
@@ -35,7 +35,7 @@ double wrap_time(const Playback& playback, const Timeline& timeline, double t) {
 
 }  // namespace
 
-void advance_playback(Playback& playback, const Timeline& timeline, double seconds) {
+void advance_playback(Playback& playback, const PlaybackTimeline& timeline, double seconds) {
   if (!playback.playing) return;
   const double t = playback.time + seconds * playback.speed;
   if (!playback.loop && t >= timeline.duration) {
@@ -46,7 +46,7 @@ void advance_playback(Playback& playback, const Timeline& timeline, double secon
   playback.time = wrap_time(playback, timeline, t);
 }
 
-void step_playback(Playback& playback, const Timeline& timeline, int frames) {
+void step_playback(Playback& playback, const PlaybackTimeline& timeline, int frames) {
   playback.playing = false;
   const int current = timeline_frame(timeline, playback.time);
   int target = current + frames;
@@ -63,7 +63,7 @@ int frame_at(const Motion& motion, double t) {
   return static_cast<int>(std::clamp<long long>(f, 0, motion.frame_count - 1));
 }
 
-int timeline_frame(const Timeline& timeline, double t) {
+int timeline_frame(const PlaybackTimeline& timeline, double t) {
   const auto f = static_cast<long long>(std::llround(t / timeline.frame_time));
   return static_cast<int>(std::clamp<long long>(f, 0, timeline.frame_count - 1));
 }

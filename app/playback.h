@@ -9,24 +9,24 @@ namespace kosei {
 
 // The timeline of the loaded performers: as long as the longest, stepping by the smallest frame
 // time. With no performers: duration 0, step 1/30 s.
-struct Timeline {
+struct PlaybackTimeline {
   double duration = 0.0;
   double frame_time = 1.0 / 30.0;
   int frame_count = 1;  // steps from 0 to duration inclusive
 };
-Timeline make_timeline(const std::vector<Performer>& performers);
+PlaybackTimeline make_timeline(const std::vector<Performer>& performers);
 
 // Advances playback by `seconds` of wall time (times the speed) when playing. At the end, wraps
 // to the start when looping, otherwise stops on the last frame and pauses.
-void advance_playback(Playback& playback, const Timeline& timeline, double seconds);
+void advance_playback(Playback& playback, const PlaybackTimeline& timeline, double seconds);
 
 // Moves by `frames` timeline steps (negative = backwards), pausing playback; wraps when looping.
-void step_playback(Playback& playback, const Timeline& timeline, int frames);
+void step_playback(Playback& playback, const PlaybackTimeline& timeline, int frames);
 
 // The frame of `motion` shown at timeline time `t`: the nearest frame, clamped to the motion.
 int frame_at(const Motion& motion, double t);
 
 // The timeline step index at time `t`.
-int timeline_frame(const Timeline& timeline, double t);
+int timeline_frame(const PlaybackTimeline& timeline, double t);
 
 }  // namespace kosei

@@ -1,6 +1,7 @@
 // The Dear ImGui context: creation with kosei's dark theme, the backends (GLFW + OpenGL3 in a
 // window, OpenGL3 alone headless), frame begin/end, and the mouse state for the 3D view.
-// Together with ui_panels.cpp, the only place that includes ImGui.
+// Together with ui_panels.cpp and the analysis window (graph_panel.cpp, plot_axes.h/.cpp), the
+// only place that includes ImGui.
 #pragma once
 
 #include "app/camera_control.h"

@@ -7,6 +7,9 @@
 #include <cstdio>
 #include <string_view>
 
+#include "app/graph_panel.h"
+#include "core/analysis.h"
+
 namespace kosei {
 
 namespace {
@@ -24,8 +27,8 @@ ImVec4 dim_text() {
 }
 
 // Space toggles playback, Left/Right step one frame, Home jumps to the start, Tab shows or
-// hides the scene panel.
-void handle_shortcuts(AppState& state, const Timeline& timeline) {
+// hides the scene panel, G the analysis graphs.
+void handle_shortcuts(AppState& state, const PlaybackTimeline& timeline) {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantTextInput) return;
   Playback& playback = state.playback;
@@ -37,6 +40,8 @@ void handle_shortcuts(AppState& state, const Timeline& timeline) {
     step_playback(playback, timeline, 1);
   if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Tab), false))
     state.view.show_panel = !state.view.show_panel;
+  // ImGui 1.86 indexes keys by the backend's codes; GLFW's letter keys are their ASCII capitals.
+  if (ImGui::IsKeyPressed('G', false)) state.view.show_graphs = !state.view.show_graphs;
   if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Home), false)) {
     playback.time = 0.0;
     playback.playing = false;
@@ -92,6 +97,8 @@ void view_section(AppState& state) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the camera moves with the performers");
   ImGui::SameLine(150.0f);
   ImGui::Checkbox("trails", &view.show_trails);
+  ImGui::Checkbox("graphs", &view.show_graphs);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the analysis graphs along the bottom (G)");
   ImGui::SetNextItemWidth(-1.0f);
   ImGui::SliderFloat("##trail", &view.trail_seconds, 0.1f, 3.0f, "trail %.1f s");
   ImGui::SetNextItemWidth(-1.0f);
@@ -138,7 +145,7 @@ void scene_panel(AppState& state) {
   ImGui::End();
 }
 
-void transport_buttons(AppState& state, const Timeline& timeline) {
+void transport_buttons(AppState& state, const PlaybackTimeline& timeline) {
   Playback& playback = state.playback;
   const ImVec2 button(34.0f, 0.0f);
   if (ImGui::Button("|<", button)) {
@@ -165,7 +172,30 @@ void transport_buttons(AppState& state, const Timeline& timeline) {
   playback.speed = std::clamp(playback.speed, 0.05f, 4.0f);
 }
 
-void transport_bar(AppState& state, const Timeline& timeline) {
+// Every performer's segment boundaries as small ticks in its colour on the time slider whose
+// frame is lo..hi (performer k in the k-th horizontal band), placed where the slider's grab
+// centre sits at that time (ImGui's slider keeps the grab 2 px plus half its width inside).
+void segment_ticks(const AppState& state, ImVec2 lo, ImVec2 hi, double duration) {
+  const std::shared_ptr<const Analysis> a = state.analysis.result;
+  if (!a || duration <= 0.0 || a->fps <= 0.0) return;
+  const float inset = 2.0f + 0.5f * ImGui::GetStyle().GrabMinSize;
+  const float x0 = lo.x + inset, x1 = hi.x - inset;
+  const int count = static_cast<int>(a->performers.size());
+  const float band = (hi.y - lo.y) / static_cast<float>(std::max(count, 1));
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  for (int k = 0; k < count && k < static_cast<int>(state.performers.size()); ++k) {
+    const ImU32 colour = colour_u32(state.performers[static_cast<size_t>(k)].colour);
+    const float top = lo.y + band * static_cast<float>(k) + 0.2f * band;
+    const float bottom = lo.y + band * static_cast<float>(k + 1) - 0.2f * band;
+    for (int f : a->performers[static_cast<size_t>(k)].segment_frames) {
+      const double u = std::clamp(f / a->fps / duration, 0.0, 1.0);
+      const float x = std::round(x0 + static_cast<float>(u) * (x1 - x0)) + 0.5f;
+      draw->AddLine(ImVec2(x, top), ImVec2(x, bottom), colour, 1.5f);
+    }
+  }
+}
+
+void transport_bar(AppState& state, const PlaybackTimeline& timeline) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(kMargin, display.y - kTransportHeight - kMargin),
                           ImGuiCond_Always);
@@ -192,6 +222,7 @@ void transport_bar(AppState& state, const Timeline& timeline) {
     playback.time = std::clamp(static_cast<double>(t), 0.0, timeline.duration);
     playback.playing = false;
   }
+  segment_ticks(state, ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), timeline.duration);
   ImGui::SameLine();
   ImGui::TextUnformatted(info);
   ImGui::End();
@@ -212,25 +243,37 @@ void draw_labels(const std::vector<Label>& labels, const CameraView& view) {
   }
 }
 
+// The analysis window between the scene panel (when shown) and the right edge, above the
+// transport bar.
+void graph_window(AppState& state) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float left = state.view.show_panel ? kPanelWidth + 2.0f * kMargin : kMargin;
+  const float height = graph_panel_height(display.y);
+  const float top = display.y - kTransportHeight - 2.0f * kMargin - height;
+  draw_graph_panel(state, left, top, std::max(200.0f, display.x - left - kMargin), height);
+}
+
 }  // namespace
 
 ScreenRegion free_view_region(const ViewOptions& view, int width, int height) {
   const float w = static_cast<float>(std::max(width, 1));
   const float h = static_cast<float>(std::max(height, 1));
   const float left = view.show_panel ? std::min(kPanelWidth + 2.0f * kMargin, 0.5f * w) : 0.0f;
-  const float bottom = std::min(kTransportHeight + 2.0f * kMargin, 0.4f * h);
+  float bottom = std::min(kTransportHeight + 2.0f * kMargin, 0.4f * h);
+  if (view.show_graphs) bottom = std::min(bottom + graph_panel_height(h) + kMargin, 0.75f * h);
   ScreenRegion region;
   region.lo = {2.0f * left / w - 1.0f, 2.0f * bottom / h - 1.0f};
   region.hi = {1.0f, 1.0f};
   return region;
 }
 
-void draw_ui(AppState& state, const Timeline& timeline, const std::vector<Label>& labels,
+void draw_ui(AppState& state, const PlaybackTimeline& timeline, const std::vector<Label>& labels,
              const CameraView& view) {
   handle_shortcuts(state, timeline);
   if (state.view.show_labels) draw_labels(labels, view);
   if (state.view.show_panel) scene_panel(state);
   transport_bar(state, timeline);
+  if (state.view.show_graphs) graph_window(state);
 }
 
 }  // namespace kosei

@@ -17,7 +17,7 @@ namespace kosei {
 ScreenRegion free_view_region(const ViewOptions& view, int width, int height);
 
 // Draws every panel for this frame (call between UiContext begin and end).
-void draw_ui(AppState& state, const Timeline& timeline, const std::vector<Label>& labels,
+void draw_ui(AppState& state, const PlaybackTimeline& timeline, const std::vector<Label>& labels,
              const CameraView& view);
 
 }  // namespace kosei

@@ -29,8 +29,9 @@ void render_viewer_frame(AppState& state, ViewerResources& resources, int width,
   follow_performers(state);
   apply_view_input(state.camera, input, static_cast<float>(height));
   const CameraView view = camera_view(state.camera, width, height);
-  const Timeline timeline = make_timeline(state.performers);
+  const PlaybackTimeline timeline = make_timeline(state.performers);
   build_scene_frame(state, resources.scratch, resources.frame);
+  resources.analysis.update(state);
   draw_ui(state, timeline, resources.frame.labels, view);
   glViewport(0, 0, width, height);
   resources.scene.draw(resources.frame, state, view);

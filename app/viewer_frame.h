@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "app/analysis_runner.h"
 #include "app/app_state.h"
 #include "app/camera_control.h"
 #include "app/scene_frame.h"
@@ -17,6 +18,7 @@ struct ViewerResources {
   SceneView scene;
   SceneFrame frame;
   std::vector<Transform> scratch;
+  AnalysisRunner analysis;
 };
 
 // Applies pending Requests: re-mirrors, re-lays out and frames the camera as asked (for a
@@ -24,7 +26,8 @@ struct ViewerResources {
 void apply_requests(AppState& state, int width, int height);
 
 // Draws one frame into the bound framebuffer of `width` x `height` pixels and lays out the UI
-// (between UiContext begin and end). `input` moves the camera first.
+// (between UiContext begin and end). `input` moves the camera first; the analysis runner is
+// updated (started on changed inputs, finished results published) before the UI.
 void render_viewer_frame(AppState& state, ViewerResources& resources, int width, int height,
                          const ViewInput& input);
 

@@ -16,6 +16,13 @@ add_test(NAME viewer_headless_screenshot
 set_tests_properties(viewer_headless_screenshot PROPERTIES TIMEOUT 300
                      ENVIRONMENT "${KOSEI_GL_TEST_ENV}")
 
+add_test(NAME viewer_analysis_graphs
+         COMMAND ${CMAKE_COMMAND} -DKOSEI=$<TARGET_FILE:kosei> -DPNG_CHECK=$<TARGET_FILE:png_check>
+                 -DOUT_DIR=${KOSEI_VIEWER_TEST_DIR}/graphs
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/graphs_test.cmake)
+set_tests_properties(viewer_analysis_graphs PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "${KOSEI_GL_TEST_ENV}")
+
 foreach(case missing malformed option)
   add_test(NAME viewer_bad_input_${case}
            COMMAND ${CMAKE_COMMAND} -DKOSEI=$<TARGET_FILE:kosei> -DOUT_DIR=${KOSEI_VIEWER_TEST_DIR}/bad

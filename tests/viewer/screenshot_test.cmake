@@ -3,9 +3,9 @@
 #         -P screenshot_test.cmake
 # Renders 60 and 90 frames at 1280x720 and asserts with png_check: the requested size, a
 # non-blank image (many colours), both performers' colours in the 3D view, and that the two
-# screenshots differ there (the skeletons moved). The colour threshold (1200 pixels) is well
+# screenshots differ there (the skeletons moved). The colour threshold (800 pixels) is well
 # above what a performer's name label alone contributes (about 450) and below what a skeleton
-# covers (2000 to 5000). With WINDOWED, the same through a real GLFW window under xvfb-run.
+# with its label covers above the graphs (1000 to 1900). With WINDOWED, the same through a real GLFW window under xvfb-run.
 cmake_minimum_required(VERSION 3.20)
 foreach(var KOSEI PNG_CHECK OUT_DIR)
   if(NOT ${var})
@@ -15,8 +15,8 @@ endforeach()
 file(MAKE_DIRECTORY "${OUT_DIR}")
 
 set(size 1280x720)
-# The 3D view without the scene panel (left) and the transport bar (bottom).
-set(view_region 354,0,926,630)
+# The 3D view without the scene panel (left), the analysis graphs and the transport bar (bottom).
+set(view_region 354,0,926,303)
 
 function(render frames out)
   if(WINDOWED)
@@ -43,7 +43,7 @@ render(90 "${OUT_DIR}/frame90.png")
 execute_process(
   COMMAND "${PNG_CHECK}" "${OUT_DIR}/frame90.png" --size ${size} --min-colours 2000
           --region ${view_region}
-          --colour f59e47:1200 --colour 4dc2e0:1200
+          --colour f59e47:800 --colour 4dc2e0:800
           --differs "${OUT_DIR}/frame60.png:1000"
   RESULT_VARIABLE code)
 if(NOT code EQUAL 0)

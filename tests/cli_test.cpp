@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -139,6 +140,82 @@ TEST(Cli, DemoWritesThePairAndItsGroundTruth) {
   ASSERT_EQ(j["performers"].size(), 2u);
   EXPECT_GE(j["performers"][0]["key_times_s"].size(), 10u);
   EXPECT_EQ(j["performers"][0]["stop_frames"]["left_hand"].front(), 0);
+}
+
+TEST(Cli, AnalyzeWritesTheDocumentedJson) {
+  const auto dir = testing::temp_dir("cli-analyze");
+  ASSERT_EQ(cli("demo -o " + quoted(dir.string())).exit_code, 0);
+  const std::string a = (dir / "performer-a.bvh").string();
+  const std::string b = (dir / "performer-b.bvh").string();
+  const std::string out = (dir / "analysis.json").string();
+  const CliRun r = cli("analyze " + quoted(a) + " " + quoted(b) + " --timings -o " + quoted(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(out);
+  const auto j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["performers"].size(), 2u);
+  for (const auto& p : j["performers"]) {
+    const auto frames = p["frames"].get<int>();
+    const auto seg = p["segment_frames"].get<std::vector<int>>();
+    EXPECT_EQ(seg.front(), 0);
+    EXPECT_EQ(seg.back(), frames - 1);
+    EXPECT_TRUE(std::is_sorted(seg.begin(), seg.end()));
+    EXPECT_DOUBLE_EQ(p["fps"].get<double>(), 120.0);
+  }
+  EXPECT_EQ(j["performers"][0]["file"], a);
+  EXPECT_TRUE(j["alignments"][0].is_null());
+  const auto path = j["alignments"][1]["path"];
+  EXPECT_EQ(path.front(), nlohmann::json::array({0, 0}));
+  EXPECT_EQ(path.back()[0], j["performers"][0]["frames"].get<int>() - 1);
+  EXPECT_EQ(path.back()[1], j["performers"][1]["frames"].get<int>() - 1);
+  EXPECT_GT(j["alignments"][1]["cost"].get<double>(), 0.0);
+  EXPECT_EQ(j["speed_curve"].size(), path.size());
+  ASSERT_GE(j["gaussians"].size(), 5u);
+  for (const auto& g : j["gaussians"]) {
+    EXPECT_GT(g["weight"].get<double>(), 0.0);
+    EXPECT_GT(g["sigma"].get<double>(), 0.0);
+    EXPECT_TRUE(g.contains("center"));
+  }
+  EXPECT_GT(j["baseline_segment_frames"].size(), j["performers"][0]["segment_frames"].size());
+  EXPECT_LE(j["max_reconstruction_error_rad"].get<double>(), 1e-5);
+  EXPECT_TRUE(j["timings_ms"].contains("total"));
+  EXPECT_GT(j["peak_rss_mb"].get<double>(), 0.0);
+}
+
+TEST(Cli, AnalyzeRefusesBadOptionsAndNeverOverwritesAnInput) {
+  const auto dir = testing::temp_dir("cli-analyze-bad");
+  ASSERT_EQ(cli("demo -o " + quoted(dir.string())).exit_code, 0);
+  const std::string a = quoted((dir / "performer-a.bvh").string());
+  const std::string b = quoted((dir / "performer-b.bvh").string());
+  CliRun r = cli("analyze " + a + " " + b + " --mirror 2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--mirror needs a performer index from 0 to 1, got '2'"), std::string::npos)
+      << r.err;
+  r = cli("analyze " + a + " " + b + " --effector nose");
+  EXPECT_EQ(r.exit_code, 2);
+  r = cli("analyze " + a + " " + b + " --segments 0");
+  EXPECT_EQ(r.exit_code, 2);
+  r = cli("analyze " + a);
+  EXPECT_EQ(r.exit_code, 2);
+  const auto before = std::filesystem::file_size(dir / "performer-b.bvh");
+  r = cli("analyze " + a + " " + b + " -o " + b);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("refusing to overwrite an input file"), std::string::npos) << r.err;
+  EXPECT_EQ(std::filesystem::file_size(dir / "performer-b.bvh"), before);
+}
+
+TEST(Cli, AnalyzeThreePerformersPerPart) {
+  const auto dir = testing::temp_dir("cli-analyze-3");
+  ASSERT_EQ(cli("demo -o " + quoted(dir.string())).exit_code, 0);
+  const std::string a = quoted((dir / "performer-a.bvh").string());
+  const std::string b = quoted((dir / "performer-b.bvh").string());
+  const CliRun r = cli("analyze " + a + " " + b + " " + a + " --per-part --segments 12");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["performers"].size(), 3u);
+  EXPECT_EQ(j["gaussians"].size(), 12u);
+  EXPECT_TRUE(j["performers"][2]["part_segment_frames"].contains("left_foot"));
+  // Performer 2 is performer 0 again: same stop times.
+  EXPECT_EQ(j["performers"][2]["segment_frames"], j["performers"][0]["segment_frames"]);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace kosei {
 
@@ -148,33 +149,100 @@ Status check_decompositions(const Analysis& a, SynthesisSetup& s) {
   return Ok{};
 }
 
-// --- Evaluation helpers ---
+// --- Blending helpers ---
 
-// Performer k's style rotation and translation style of its joint pj at real frame x in
-// [f0, f1], interpolated between the frames around x (x exactly on a frame reads that frame).
-struct StyleSample {
-  Quat rotation;
-  Vec3 translation;
-};
-
-Vec3 translation_style_at(const Decomposition& d, int pj, int f) {
-  if (pj == 0) return d.root_style[f];
-  if (d.translation_style.empty()) return Vec3::Zero();
-  return d.translation_style[static_cast<size_t>(f) * d.joint_count + pj];
+// The index of the largest weight (the first of equals).
+size_t heaviest(std::span<const double> w) {
+  size_t base = 0;
+  for (size_t k = 1; k < w.size(); ++k)
+    if (w[k] > w[base]) base = k;
+  return base;
 }
 
-StyleSample style_at(const Decomposition& d, int pj, double x, int f1) {
-  int i0 = static_cast<int>(std::floor(x));
-  double a = x - i0;
-  if (i0 >= f1) {
-    i0 = f1;
-    a = 0.0;
+// True when w[k] is 1 and every other weight 0.
+bool only(std::span<const double> w, size_t k) {
+  for (size_t i = 0; i < w.size(); ++i)
+    if (w[i] != (i == k ? 1.0 : 0.0)) return false;
+  return true;
+}
+
+// The rotation vector of q without choosing the shorter arc: angles up to 2 pi when w < 0, so
+// that a sign-continuous sequence of q gives a continuous sequence of vectors. Falls back to
+// quat_log() at the singular point q = -1 (a full turn about an undefined axis).
+Vec3 log_unflipped(const Quat& q) {
+  const double vn = q.vec().norm();
+  if (vn < 1e-12) return quat_log(q);
+  return q.vec() * (2.0 * std::atan2(vn, q.w()) / vn);
+}
+
+// r^x along r's own arc (no flip): (cos(x h), sin(x h) axis) for r = (cos h, sin h axis),
+// h in [0, pi]; quat_exp(x * log_unflipped(r)) with one sine and one cosine.
+Quat power_along(const Quat& r, double x) {
+  const double vn = r.vec().norm();
+  if (vn < 1e-12) {
+    if (r.w() > 0.0) return Quat(1.0, x * r.x(), x * r.y(), x * r.z());  // exact to rounding
+    return quat_exp(x * quat_log(r));
   }
-  const Quat& q0 = d.style[static_cast<size_t>(i0) * d.joint_count + pj];
-  const Vec3 r0 = translation_style_at(d, pj, i0);
-  if (a == 0.0) return {q0, r0};
-  const Quat& q1 = d.style[static_cast<size_t>(i0 + 1) * d.joint_count + pj];
-  return {quat_slerp_shortest(q0, q1, a), (1.0 - a) * r0 + a * translation_style_at(d, pj, i0 + 1)};
+  const double h = x * std::atan2(vn, r.w());
+  const double s = std::sin(h) / vn;
+  return Quat(std::cos(h), r.x() * s, r.y() * s, r.z() * s);
+}
+
+// exp of a rotation vector: (cos(n/2), sin(n/2)/n v) for n = |v|. The styles of neighbouring
+// frames differ by small angles, where the Taylor series (to h^10, h = n/2 < 1/8: the first
+// omitted term is below 1e-20 of the result) is exact to rounding and much cheaper than sin and
+// cos; larger angles use them.
+Quat exp_vector(const Vec3& v) {
+  const double n2 = v.squaredNorm();
+  if (n2 < 0.0625) {
+    const double h2 = 0.25 * n2;
+    const double c =
+        1.0 -
+        h2 / 2.0 * (1.0 - h2 / 12.0 * (1.0 - h2 / 30.0 * (1.0 - h2 / 56.0 * (1.0 - h2 / 90.0))));
+    const double s =
+        0.5 *
+        (1.0 -
+         h2 / 6.0 * (1.0 - h2 / 20.0 * (1.0 - h2 / 42.0 * (1.0 - h2 / 72.0 * (1.0 - h2 / 110.0)))));
+    return Quat(c, v.x() * s, v.y() * s, v.z() * s);
+  }
+  const double n = std::sqrt(n2);
+  const double s = std::sin(0.5 * n) / n;
+  return Quat(std::cos(0.5 * n), v.x() * s, v.y() * s, v.z() * s);
+}
+
+// The weighted Karcher mean for K > 2 from the base m (see blend_rotations()).
+template <typename Log>
+Quat karcher_mean(Quat m, std::span<const Quat> q, std::span<const double> w, Log log) {
+  for (int step = 0; step < 32; ++step) {
+    Vec3 v = Vec3::Zero();
+    for (size_t k = 0; k < q.size(); ++k)
+      if (w[k] != 0.0) v += w[k] * log(m.conjugate() * q[k]);
+    if (v.norm() < 1e-13) break;
+    m = (m * quat_exp(v)).normalized();
+  }
+  return m;
+}
+
+// Per output joint: 1 when some performer's style of it differs from the identity (or its
+// translation style from zero) by more than rounding (1e-15) at some frame. Unanimated joints
+// (fingers and eyes in most capture) have no style and skip the style blend.
+std::vector<std::uint8_t> styled_joints(const Analysis& a, const SynthesisSetup& s) {
+  const int joints = static_cast<int>(s.list_of_joint.size());
+  std::vector<std::uint8_t> out(joints, 0);
+  for (int k = 0; k < s.performers; ++k) {
+    const Decomposition& d = a.performers[k].decomposition;
+    for (int j = 0; j < joints; ++j) {
+      const int pj = s.performer_joint[static_cast<size_t>(k) * joints + j];
+      for (int f = 0; f < d.frame_count && !out[j]; ++f) {
+        const size_t i = static_cast<size_t>(f) * d.joint_count + pj;
+        const Vec3 t = pj == 0                       ? d.root_style[f]
+                       : d.translation_style.empty() ? Vec3::Zero()
+                                                     : d.translation_style[i];
+        out[j] = d.style[i].vec().norm() > 1e-15 || t.norm() > 1e-15;
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -182,29 +250,45 @@ StyleSample style_at(const Decomposition& d, int pj, double x, int f1) {
 // --- Blending formulas ---
 
 Quat blend_rotations(std::span<const Quat> q, std::span<const double> w) {
-  size_t base = 0;
-  for (size_t k = 1; k < q.size(); ++k)
-    if (w[k] > w[base]) base = k;
+  const size_t base = heaviest(w);
+  if (only(w, base)) return q[base];
   if (q.size() == 2) {
     const size_t other = 1 - base;
-    if (w[other] == 0.0) return q[base];
-    return (q[base] * quat_exp(w[other] * quat_log(q[base].conjugate() * q[other]))).normalized();
+    const Quat r = quat_same_hemisphere(q[base].conjugate() * q[other], Quat::Identity());
+    return (q[base] * power_along(r, w[other])).normalized();
   }
-  Quat m = q[base];
-  for (int step = 0; step < 32; ++step) {
-    Vec3 v = Vec3::Zero();
-    for (size_t k = 0; k < q.size(); ++k)
-      if (w[k] != 0.0) v += w[k] * quat_log(m.conjugate() * q[k]);
-    if (v.norm() < 1e-13) break;
-    m = (m * quat_exp(v)).normalized();
+  return karcher_mean(q[base], q, w, [](const Quat& r) { return quat_log(r); });
+}
+
+Quat blend_rotations_tracked(std::span<const Quat> q, std::span<const double> w,
+                             std::span<Quat> previous) {
+  for (size_t k = 0; k < q.size(); ++k) previous[k] = quat_same_hemisphere(q[k], previous[k]);
+  const size_t base = heaviest(w);
+  if (only(w, base)) return q[base];
+  const Quat& m = previous[base];
+  if (q.size() == 2) {
+    const size_t other = 1 - base;
+    return (m * power_along(m.conjugate() * previous[other], w[other])).normalized();
   }
-  return m;
+  return karcher_mean(m, previous, w, log_unflipped);
+}
+
+std::vector<double> minimum_segment_lengths(std::span<const int> frames, int performers) {
+  const int segments = static_cast<int>(frames.size()) / performers - 1;
+  std::vector<double> out(std::max(segments, 0), 1.0);
+  for (int s = 0; s < segments; ++s)
+    for (int k = 0; k < performers; ++k)
+      if (frames[static_cast<size_t>(s + 1) * performers + k] ==
+          frames[static_cast<size_t>(s) * performers + k])
+        out[s] = 0.0;
+  return out;
 }
 
 std::vector<double> blend_boundary_frames(std::span<const int> frames,
                                           std::span<const double> weights, int performers,
                                           int last) {
   const int n = static_cast<int>(frames.size()) / performers;
+  const std::vector<double> minimum = minimum_segment_lengths(frames, performers);
   std::vector<double> e(n, 0.0);
   for (int b = 1; b + 1 < n; ++b)
     for (int k = 0; k < performers; ++k) {
@@ -212,17 +296,17 @@ std::vector<double> blend_boundary_frames(std::span<const int> frames,
       e[b] += weights[i] * frames[i];
     }
   e[n - 1] = last;
-  for (int b = 1; b + 1 < n; ++b) e[b] = std::max(e[b], e[b - 1] + 1.0);
-  for (int b = n - 2; b >= 1; --b) e[b] = std::min(e[b], e[b + 1] - 1.0);
+  for (int b = 1; b + 1 < n; ++b) e[b] = std::max(e[b], e[b - 1] + minimum[b - 1]);
+  for (int b = n - 2; b >= 1; --b) e[b] = std::min(e[b], e[b + 1] - minimum[b]);
   return e;
 }
 
 int blended_last_frame(std::span<const int> frames, std::span<const double> weights, int performers,
-                       int segments) {
+                       int least) {
   const size_t first = frames.size() - static_cast<size_t>(performers);
   double x = 0.0;
   for (int k = 0; k < performers; ++k) x += weights[first + k] * frames[first + k];
-  return std::max(static_cast<int>(std::lround(x)), segments);
+  return std::max(static_cast<int>(std::lround(x)), least);
 }
 
 // --- Setup ---
@@ -273,6 +357,19 @@ Synthesiser::Synthesiser(const Analysis& analysis, SynthesisSetup setup)
   for (int j = 1; j < ref.joint_count(); ++j)
     animated_[j] = setup_.translations && ref.skeleton.has_position_channels(j);
   scratch_.resize(setup_.performers);
+  track_joint_.resize(setup_.performers);
+  const size_t per_joint = static_cast<size_t>(setup_.performers) * ref.joint_count();
+  sources_.resize(per_joint);
+  track_.resize(per_joint);
+  arcs_.resize(ref.joint_count());
+  styled_ = styled_joints(analysis, setup_);
+  for (const PerformerAnalysis& p : analysis.performers) {
+    const Decomposition& d = p.decomposition;
+    const size_t joints = static_cast<size_t>(d.joint_count);
+    std::vector<Vec3>& delta = style_deltas_.emplace_back(d.style.size(), Vec3::Zero());
+    for (size_t i = 0; i + joints < d.style.size(); ++i)
+      delta[i] = quat_log(d.style[i].conjugate() * d.style[i + joints]);
+  }
 }
 
 Result<Synthesiser> Synthesiser::create(const Analysis& analysis, const BlendRatios& ratios) {
@@ -298,10 +395,13 @@ Result<Synthesiser> Synthesiser::create(const Analysis& analysis, const BlendRat
 
 std::vector<std::vector<double>> Synthesiser::blended_frames(const BlendRatios& r) const {
   const int k = setup_.performers;
-  int segments = 0;
-  for (const CorrespondingBoundaries& c : setup_.lists)
-    segments = std::max(segments, c.segment_count());
-  const int last = blended_last_frame(setup_.lists[0].frames, r.body.stop_time, k, segments);
+  double least = 0.0;
+  for (const CorrespondingBoundaries& c : setup_.lists) {
+    const std::vector<double> minimum = minimum_segment_lengths(c.frames, k);
+    least = std::max(least, std::accumulate(minimum.begin(), minimum.end(), 0.0));
+  }
+  const int last =
+      blended_last_frame(setup_.lists[0].frames, r.body.stop_time, k, static_cast<int>(least));
   std::vector<std::vector<double>> out;
   for (size_t l = 0; l < setup_.lists.size(); ++l)
     out.push_back(blend_boundary_frames(setup_.lists[l].frames,
@@ -385,12 +485,31 @@ void Synthesiser::blend_keys(int list, int b) {
   }
 }
 
+Synthesiser::Arc Synthesiser::make_arc(const Quat& a, const Quat& b) {
+  Arc arc{a, quat_same_hemisphere(b, a), 0.0, 0.0};
+  arc.theta = std::acos(std::min(1.0, quat_dot(arc.a, arc.b)));
+  arc.sin_theta = std::sin(arc.theta);
+  return arc;
+}
+
+Quat Synthesiser::arc_at(const Arc& arc, double t) {
+  if (arc.theta < 1e-6) return Quat(arc.a.coeffs() * (1.0 - t) + arc.b.coeffs() * t).normalized();
+  const double wa = std::sin((1.0 - t) * arc.theta) / arc.sin_theta;
+  const double wb = std::sin(t * arc.theta) / arc.sin_theta;
+  return Quat(arc.a.coeffs() * wa + arc.b.coeffs() * wb).normalized();
+}
+
 void Synthesiser::evaluate_segment(int list, int s, bool style) {
   const std::vector<double>& e = frames_[list];
   const int segments = static_cast<int>(e.size()) - 1;
   const int t0 = s == 0 ? 0 : static_cast<int>(std::ceil(e[s]));
   const int t1 = s + 1 == segments ? motion_.frame_count : static_cast<int>(std::ceil(e[s + 1]));
   const std::vector<int>& joints = setup_.joints_of_list[list];
+  for (int j : joints) {
+    arcs_[j] = make_arc(keys_[j][s].rotation, keys_[j][s + 1].rotation);
+    if (style) start_styles(list, s, j);
+  }
+  // Frame by frame, joints inner: the frames x joints arrays are read and written in order.
   for (int t = t0; t < t1; ++t)
     for (int j : joints) {
       if (style) evaluate_style(list, s, t, j);
@@ -401,33 +520,77 @@ void Synthesiser::evaluate_segment(int list, int s, bool style) {
   if (style) work_.styles_blended += n;
 }
 
-void Synthesiser::evaluate_style(int list, int s, int t, int j) {
+void Synthesiser::start_styles(int list, int s, int j) {
   const int k_count = setup_.performers;
   const int joints = motion_.joint_count();
-  const size_t i = static_cast<size_t>(t) * joints + j;
+  const CorrespondingBoundaries& c = setup_.lists[list];
+  const double length = frames_[list][s + 1] - frames_[list][s];
+  for (int k = 0; k < k_count; ++k) {
+    const Decomposition& d = analysis_->performers[k].decomposition;
+    const size_t kj = static_cast<size_t>(k) * joints + j;
+    const int pj = setup_.performer_joint[kj];
+    Source& src = sources_[kj];
+    src.f0 = c.frames[static_cast<size_t>(s) * k_count + k];
+    src.f1 = c.frames[static_cast<size_t>(s + 1) * k_count + k];
+    src.scale = length > 0.0 ? (src.f1 - src.f0) / length : 0.0;
+    src.style = d.style.data() + pj;
+    src.delta = style_deltas_[k].data() + pj;
+    src.stride = d.joint_count;
+    src.translation = nullptr;
+    if (pj == 0) {
+      src.translation = d.root_style.data();
+      src.translation_stride = 1;
+    } else if (!d.translation_style.empty()) {
+      src.translation = d.translation_style.data() + pj;
+      src.translation_stride = d.joint_count;
+    }
+    track_[kj] = Quat::Identity();
+  }
+}
+
+Synthesiser::StyleSample Synthesiser::sample_style(const Source& src, double dt) const {
+  const double x =
+      std::clamp(src.f0 + dt * src.scale, static_cast<double>(src.f0), static_cast<double>(src.f1));
+  int i0 = static_cast<int>(std::floor(x));
+  double a = x - i0;
+  if (i0 >= src.f1) {
+    i0 = src.f1;
+    a = 0.0;
+  }
+  const size_t at = static_cast<size_t>(i0);
+  StyleSample out{src.style[at * src.stride], Vec3::Zero()};
+  if (src.translation != nullptr) out.translation = src.translation[at * src.translation_stride];
+  if (a == 0.0) return out;
+  // slerp_shortest(style[i0], style[i0 + 1], a) = style[i0] * exp(a * delta[i0]).
+  out.rotation = out.rotation * exp_vector(a * src.delta[at * src.stride]);
+  if (src.translation != nullptr)
+    out.translation =
+        (1.0 - a) * out.translation + a * src.translation[(at + 1) * src.translation_stride];
+  return out;
+}
+
+void Synthesiser::evaluate_style(int list, int s, int t, int j) {
+  const int k_count = setup_.performers;
+  const size_t joints = static_cast<size_t>(motion_.joint_count());
+  const size_t i = t * joints + j;
   const double gain = ratios_.style_gain;
-  if (gain == 0.0) {
+  if (gain == 0.0 || !styled_[j]) {
     style_[i] = Quat::Identity();
     translation_style_[i] = Vec3::Zero();
     return;
   }
-  const CorrespondingBoundaries& c = setup_.lists[list];
   const std::span<const double> w = entry_weights(list_ratios(ratios_, list).style, s, k_count);
-  const double e0 = frames_[list][s], e1 = frames_[list][s + 1];
-  const double dt = t - e0;
+  const double dt = t - frames_[list][s];
   Vec3 translation = Vec3::Zero();
   for (int k = 0; k < k_count; ++k) {
-    const int f0 = c.frames[static_cast<size_t>(s) * k_count + k];
-    const int f1 = c.frames[static_cast<size_t>(s + 1) * k_count + k];
-    const double x = std::clamp(f0 + dt * ((f1 - f0) / (e1 - e0)), static_cast<double>(f0),
-                                static_cast<double>(f1));
-    const StyleSample sample =
-        style_at(analysis_->performers[k].decomposition,
-                 setup_.performer_joint[static_cast<size_t>(k) * joints + j], x, f1);
+    const StyleSample sample = sample_style(sources_[k * joints + j], dt);
     scratch_[k] = sample.rotation;
     translation += w[k] * sample.translation;
   }
-  const Quat blended = blend_rotations(scratch_, w);
+  // track_ holds performer-major state; gather this joint's K entries.
+  for (int k = 0; k < k_count; ++k) track_joint_[k] = track_[k * joints + j];
+  const Quat blended = blend_rotations_tracked(scratch_, w, track_joint_);
+  for (int k = 0; k < k_count; ++k) track_[k * joints + j] = track_joint_[k];
   if (gain == 1.0) {
     style_[i] = blended;
     translation_style_[i] = translation;
@@ -438,12 +601,15 @@ void Synthesiser::evaluate_style(int list, int s, int t, int j) {
 }
 
 void Synthesiser::evaluate_output(int s, int t, int j) {
-  const std::vector<BoundaryKey>& keys = keys_[j];
-  const BoundaryKey& a = keys[s];
-  const BoundaryKey& b = keys[s + 1];
-  const double u = std::clamp(segment_parameter(t, a.frame, b.frame), 0.0, 1.0);
   const size_t i = static_cast<size_t>(t) * motion_.joint_count() + j;
-  const Quat basic = basic_key_rotation(a, b, u, setup_.heading_joint[j] != 0);
+  const BoundaryKey& a = keys_[j][s];
+  const BoundaryKey& b = keys_[j][s + 1];
+  // A zero-length segment (see minimum_segment_lengths()) holds a frame only at the very end,
+  // where both its keys are the same performer's key.
+  const double u =
+      b.frame > a.frame ? std::clamp(segment_parameter(t, a.frame, b.frame), 0.0, 1.0) : 1.0;
+  const Quat basic =
+      setup_.heading_joint[j] ? basic_key_rotation(a, b, u, true) : arc_at(arcs_[j], u);
   motion_.rotations[i] = (basic * style_[i]).normalized();
   const Vec3 translation =
       basic_translation(a.translation, b.translation, u) + translation_style_[i];

@@ -11,19 +11,25 @@
 // Then every output frame t (an integer) of segment [e_s, e_s+1] and every joint:
 //  3. style: u = (t - e_s) / (e_s+1 - e_s); performer k's style is read at its own frame
 //     x_k = f_k,s + u (f_k,s+1 - f_k,s), interpolated between the two frames around it by slerp
-//     (translation styles by lerp), blended with the segment's style weights, raised to the style
-//     gain (slerp from the identity), and applied to the basic motion of the new segment:
+//     (translation styles by lerp), blended with the segment's style weights by
+//     blend_rotations_tracked() (continuous along the segment even where two styles pass half a
+//     turn apart), raised to the style gain (slerp from the identity), and applied to the basic
+//     motion of the new segment:
 //         E(t) = E^B(t) * slerp(identity, blend_k(C_k'^S(t)), gain)                   (eq. 10)
 //     where E^B is basic_key_rotation() between the blended keys (decomposition.h), and the root
-//     and joint translations are E^B_p(t) + gain * sum_k w_k C_k'^S_p(t).
+//     and joint translations are E^B_p(t) + gain * sum_k w_k C_k'^S_p(t). Joints without a style
+//     for any performer (|style - identity| below 1e-15 everywhere: unanimated fingers, eyes)
+//     skip the style blend.
 //
 // Boundary frames: e_0 = 0; the last boundary of every list is the body's last stop time rounded
 // to the nearest frame (the motion ends on a frame), so the output has that many frames plus one.
-// Interior boundaries then are made strictly increasing with segments of at least one frame:
-// forward e_b = max(e_b, e_b-1 + 1), backward e_b = min(e_b, e_b+1 - 1) (and the last is at least
-// the number of segments). With every ratio in [0, 1] this only changes anything where the
-// boundaries' weights differ a lot or a performer has a zero-length segment; with extrapolated
-// ratios it keeps the blend well defined.
+// Interior boundaries then are made increasing with segments of at least a minimum length:
+// forward e_b = max(e_b, e_b-1 + m_b-1), backward e_b = min(e_b, e_b+1 - m_b) (and the last
+// frame is at least the sum of the minimum lengths). The minimum m_s is one frame, so boundaries
+// are strictly increasing, except in a segment that has zero length for some performer (a
+// restored boundary, see below), where it is 0: then every ratio on that performer still gives
+// it back exactly. With every ratio in [0, 1] the rule only acts where neighbouring boundaries'
+// weights differ a lot; with extrapolated ratios it keeps the blend well defined.
 //
 // Correspondence: boundary b of a list is the same segmentation boundary (timeline position) for
 // every performer. The analysis drops a performer's boundary that would repeat its previous frame
@@ -32,9 +38,9 @@
 // performer dropped.
 //
 // Exactness: every ratio on performer k gives back performer k's prepared motion
-// (PerformerAnalysis::motion) to rounding: e_b are then k's integer stop frames, the keys and
-// styles are k's own (a blend with weight 1 returns its input bit for bit), so the output is
-// recompose() of k's decomposition.
+// (PerformerAnalysis::motion) to rounding (about 1e-15 rad): e_b are then k's integer stop
+// frames, every style is read exactly on one of k's frames, and a blend with weight 1 returns
+// its input bit for bit, so the output is recompose() of k's decomposition.
 //
 // The output skeleton, frame time and channel layout are the reference performer's prepared
 // motion's (the reference skeleton after link-length normalisation); other performers' joints are
@@ -56,26 +62,43 @@ namespace kosei {
 // --- Blending formulas --------------------------------------------------------------------------
 
 // The weighted blend of unit rotations q_k with weights w_k summing to 1 (any sign: extrapolation).
-// Base m = the rotation with the largest weight (the first of equals); for K = 2 the result is
-// m * exp(w_o log(m^-1 q_o)) with the log on the shorter arc, which is exactly
-// slerp_shortest(m, q_o, w_o); a weight of 1 returns that rotation bit for bit. For K > 2 it
-// iterates m <- m * exp(sum_k w_k log(m^-1 q_k)) (each log on the shorter arc: the hemisphere
-// flip) until the step is below 1e-13 rad or after 32 steps: the weighted Karcher mean, which
-// does not depend on the base and reduces to slerp when only two weights are non-zero.
-// Preconditions: q.size() == w.size() >= 1.
+// Base m = the rotation with the largest weight (the first of equals). For K = 2 the result is
+// m * (m^-1 q_o)^w_o along the shorter arc, i.e. quat_slerp_shortest(m, q_o, w_o) to rounding
+// (slerp is symmetric, so the choice of base does not matter). For K > 2 it iterates
+// m <- m * exp(sum_k w_k log(m^-1 q_k)) (each log on the shorter arc: the hemisphere flip) until
+// the step is below 1e-13 rad or after 32 steps: the weighted Karcher mean, which does not depend
+// on the base and reduces to slerp when only two weights are non-zero. Weight 1 on one input (the
+// others 0) returns that input bit for bit. Preconditions: q.size() == w.size() >= 1.
 Quat blend_rotations(std::span<const Quat> q, std::span<const double> w);
+
+// blend_rotations() as one step of a sequence (the styles along a segment): each q_k is first put
+// on the hemisphere of previous[k], its value at the previous step (then updated to it), and the
+// logs are not flipped onto the shorter arc. The blend then follows its inputs continuously where
+// two of them pass half a turn apart, where the shorter arc jumps to the other side (salsa: the
+// dancers' shoulder styles are 130 degrees and nearly opposite in one segment). Start a sequence
+// with previous = identity when its inputs start near the identity (styles do, at a boundary).
+// Weight 1 on one input (the others 0) returns that input bit for bit, as blend_rotations().
+// Preconditions: q.size() == w.size() == previous.size() >= 1.
+Quat blend_rotations_tracked(std::span<const Quat> q, std::span<const double> w,
+                             std::span<Quat> previous);
+
+// The minimum length of every segment of a list (frames: boundaries x K, entry-major): 1 frame,
+// or 0 where some performer's segment has zero length.
+std::vector<double> minimum_segment_lengths(std::span<const int> frames, int performers);
 
 // Blended boundary frames of one list: e_b = sum_k w_k,b frames[b][k], then the rules above with
 // `last` as the last boundary (its own weights ignored). frames is boundaries x K (entry-major),
-// weights likewise. Preconditions: at least 2 boundaries, last >= boundaries - 1.
+// weights likewise. Preconditions: at least 2 boundaries, last >= the sum of the minimum
+// segment lengths.
 std::vector<double> blend_boundary_frames(std::span<const int> frames,
                                           std::span<const double> weights, int performers,
                                           int last);
 
-// The output's last frame: the body's last stop time blended and rounded, at least `segments`
-// (the largest segment count of any list). frames and weights as above for the body's list.
+// The output's last frame: the body's last stop time blended and rounded, at least `least` (the
+// largest sum of minimum segment lengths of any list). frames and weights as above for the
+// body's list.
 int blended_last_frame(std::span<const int> frames, std::span<const double> weights, int performers,
-                       int segments);
+                       int least);
 
 // --- Correspondence -----------------------------------------------------------------------------
 
@@ -131,9 +154,11 @@ Result<Motion> synthesise(const Analysis& analysis, const BlendRatios& ratios);
 
 // Synthesis kept up to date under ratio changes, for interactive editing: holds the blended
 // boundary frames, the blended keys, the blended (gained) styles and the output, and update()
-// recomputes only the frames whose inputs changed. Every output value of frame t and joint j is
-// the same pure function of (its segment's two boundary frames and keys, its style weights, the
-// gain), so an update gives bit for bit the motion synthesise() gives for the new ratios.
+// takes the new ratios, finds what changed against the current ones and recomputes only the
+// segments whose inputs changed. The output of a segment (in the joints of its list) is the same
+// pure function of its two boundary frames and keys, its style weights and the gain, and
+// segments are always recomputed whole (the style blend follows hemispheres along a segment),
+// so an update gives bit for bit the motion synthesise() gives for the new ratios.
 //
 // What a change recomputes, in the lists (and so the joints) it belongs to:
 //  * stop pose at boundary b: the keys at b, then the basic motion of segments b - 1 and b (the
@@ -164,8 +189,9 @@ class Synthesiser {
   const Motion& motion() const { return motion_; }
   const BlendRatios& ratios() const { return ratios_; }
   const SynthesisSetup& setup() const { return setup_; }
-  // The blended boundary frames of list `list` (index into setup().lists): strictly increasing,
-  // 0 first, motion().frame_count - 1 last.
+  // The blended boundary frames of list `list` (index into setup().lists): increasing (strictly,
+  // but for zero-length segments: see minimum_segment_lengths()), 0 first,
+  // motion().frame_count - 1 last.
   const std::vector<double>& boundary_frames(int list) const { return frames_[list]; }
   // Per output joint, its blended stop poses at its list's boundary_frames() (BoundaryKey::frame
   // set to them): the keys of a Decomposition of the output.
@@ -173,16 +199,48 @@ class Synthesiser {
   const Work& last_work() const { return work_; }
 
  private:
+  // The joint and segment being evaluated: per performer its frames, its frames per output
+  // frame, and its style columns (frames apart by the strides).
+  struct Source {
+    int f0 = 0, f1 = 0;
+    double scale = 1.0;
+    const Quat* style = nullptr;
+    const Vec3* delta = nullptr;  // style_deltas_ of the same joint
+    size_t stride = 0;
+    const Vec3* translation = nullptr;  // null: no translation style
+    size_t translation_stride = 0;
+  };
+  struct StyleSample {
+    Quat rotation;
+    Vec3 translation;
+  };
+  // quat_slerp_shortest(a, b, t) for many t: the same operations (so the same bits), with the
+  // hemisphere flip, the angle and its sine computed once.
+  struct Arc {
+    Quat a, b;  // b on a's hemisphere
+    double theta = 0.0, sin_theta = 0.0;
+  };
+  static Arc make_arc(const Quat& a, const Quat& b);
+  static Quat arc_at(const Arc& arc, double t);
+
   Synthesiser(const Analysis& analysis, SynthesisSetup setup);
+  // The blended boundary frames of every list for `ratios`.
+  std::vector<std::vector<double>> blended_frames(const BlendRatios& ratios) const;
+  void resize_frames(int frame_count);
   // Blends the keys of list `list` at boundary b for all its joints.
   void blend_keys(int list, int b);
   // Recomputes the output of segment s of list `list` (and its styles first when `style`).
   void evaluate_segment(int list, int s, bool style);
+  // Prepares sources_ and track_ for the styles of joint j in segment s.
+  void start_styles(int list, int s, int j);
+  // A performer's style at dt frames after the start of the output segment: at its frame
+  // f0 + dt * scale, between its two frames around it by slerp (lerp for translations).
+  StyleSample sample_style(const Source& src, double dt) const;
+  // The blended, gained style of joint j at frame t of segment s (frames in increasing order
+  // after start_styles(): the blend tracks hemispheres from frame to frame).
   void evaluate_style(int list, int s, int t, int j);
+  // The output of joint j at frame t of segment s from the keys and the cached style.
   void evaluate_output(int s, int t, int j);
-  // The blended boundary frames of every list for `ratios`.
-  std::vector<std::vector<double>> blended_frames(const BlendRatios& ratios) const;
-  void resize_frames(int frame_count);
 
   const Analysis* analysis_ = nullptr;
   SynthesisSetup setup_;
@@ -193,7 +251,17 @@ class Synthesiser {
   std::vector<Vec3> translation_style_;         // frames x joints: after the gain (joint 0: root)
   Motion motion_;
   std::vector<std::uint8_t> animated_;  // per output joint: its translation is animated
+  std::vector<std::uint8_t> styled_;    // per output joint: some performer has a style for it
   std::vector<Quat> scratch_;           // one rotation per performer
+  // Per performer, frames x joints: quat_log(style(f)^-1 style(f + 1)), the shorter arc from one
+  // frame's style to the next (zero on the last frame), for slerps between frames.
+  std::vector<std::vector<Vec3>> style_deltas_;
+  // Per performer and output joint ([k * J + j]) in the segment being evaluated: its style
+  // source and its blend_rotations_tracked() state.
+  std::vector<Source> sources_;
+  std::vector<Quat> track_;
+  std::vector<Quat> track_joint_;  // one joint's entries of track_
+  std::vector<Arc> arcs_;          // per output joint: its basic rotation in the segment
   Work work_;
 };
 

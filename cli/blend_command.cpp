@@ -1,0 +1,223 @@
+// kosei-cli blend: analyse the inputs, blend them with uniform ratios or a session's, write the
+// blend as BVH or glTF, and print a short JSON summary.
+#include <chrono>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <tuple>
+
+#include "cli/analysis_args.h"
+#include "cli/commands.h"
+#include "core/file_io.h"
+#include "core/motion_io.h"
+#include "core/session.h"
+#include "core/synthesis.h"
+
+namespace kosei::cli {
+
+namespace {
+
+const std::string kUsage =
+    std::string(
+        "usage: kosei-cli blend A B [C ...] [analysis options] [--session S.json]\n"
+        "                 [--stop-time R] [--stop-pose R] [--style R] [--style-gain G]\n"
+        "                 [--save-session S.json] -o OUT\n"
+        "  -o OUT                 the blend, .bvh, .glb or .gltf (never one of the inputs)\n"
+        "  --stop-time R          performer A's ratio for every stop time (1 = A, 0 = B; for\n"
+        "  --stop-pose R          three or more inputs the others share 1 - R equally);\n"
+        "  --style R              from -1 to 2, outside [0, 1] exaggerates; default: an equal\n"
+        "                         blend, or the session's ratios\n"
+        "  --style-gain G         0 = basic motion only, 1 = as blended (default), up to 3\n"
+        "  --session S.json       inputs, analysis options and ratios from a session; files,\n"
+        "                         options and ratios given on the command line replace them\n"
+        "                         (the session's ratios must fit the analysis unless all three\n"
+        "                         are given)\n"
+        "  --save-session S.json  write the inputs, options and ratios used\n") +
+    kAnalysisUsage;
+
+// Checks that the ratio options given are numbers in range; false and `error` otherwise.
+bool check_ratio_options(const Args& args, std::string& error) {
+  const std::tuple<const char*, double, double> ranges[] = {
+      {"--stop-time", kMinBlendWeight, kMaxBlendWeight},
+      {"--stop-pose", kMinBlendWeight, kMaxBlendWeight},
+      {"--style", kMinBlendWeight, kMaxBlendWeight},
+      {"--style-gain", kMinStyleGain, kMaxStyleGain}};
+  for (const auto& [name, lo, hi] : ranges) {
+    auto v = args.value(name);
+    if (!v) continue;
+    auto d = parse_double(*v);
+    if (!d || !(*d >= lo && *d <= hi)) {
+      error = std::string(name) + " needs a number from " + nlohmann::json(lo).dump() + " to " +
+              nlohmann::json(hi).dump() + ", got '" + *v + "'";
+      return false;
+    }
+  }
+  return true;
+}
+
+// The analysis options: the session's (or the defaults), with every option given on the command
+// line replacing the session's. Sets `error` on a bad option; `skeleton_path` to the reference
+// skeleton's file, if any.
+std::optional<AnalysisOptions> merged_options(const Args& args, const Session* session, int count,
+                                              std::string& skeleton_path, std::string& error) {
+  auto given = analysis_options(args, count, error);
+  if (!given) return std::nullopt;
+  if (!session) {
+    skeleton_path = args.value("--reference-skeleton").value_or("");
+    return given;
+  }
+  AnalysisOptions o = session->options;
+  if (args.has("--mirror")) o.mirrored = given->mirrored;
+  if (args.has("--reference")) o.reference = given->reference;
+  if (args.has("--effector")) o.effectors = given->effectors;
+  if (args.has("--per-part")) o.per_part = true;
+  if (args.has("--alpha")) o.dtw.alpha = given->dtw.alpha;
+  if (args.has("--beta")) o.dtw.beta = given->dtw.beta;
+  if (args.has("--band")) o.dtw.band = given->dtw.band;
+  if (args.has("--segments")) o.mixture.components = given->mixture.components;
+  if (args.has("--smoothing")) o.velocity.smoothing_s = given->velocity.smoothing_s;
+  for (int k : o.mirrored)
+    if (k >= count) {
+      error = "the session mirrors input " + std::to_string(k) + ", there are " +
+              std::to_string(count) + " inputs";
+      return std::nullopt;
+    }
+  if (args.has("--reference-skeleton")) {
+    skeleton_path = *args.value("--reference-skeleton");
+    o.reference_skeleton = given->reference_skeleton;
+  } else {
+    skeleton_path = session->reference_skeleton_path;
+    auto loaded = session_analysis_options(*session);
+    if (!loaded) {
+      error = loaded.error().what();
+      return std::nullopt;
+    }
+    o.reference_skeleton = loaded->reference_skeleton;
+  }
+  return o;
+}
+
+Result<std::vector<NamedMotion>> load_inputs(const std::vector<std::string>& paths) {
+  std::vector<NamedMotion> out;
+  for (const std::string& path : paths) {
+    Result<Motion> m = load_motion(path);
+    if (!m) return m.error();
+    out.push_back({path, std::move(m.value())});
+  }
+  return out;
+}
+
+// The ratios: the session's (checked against the analysis; not needed when the command line
+// gives all three aspects) or an equal blend, then the command line's uniform ratios and gain.
+Result<BlendRatios> blend_ratios(const Args& args, const RatioShape& shape, const Session* session,
+                                 const std::string& session_path) {
+  const int k = shape.performers;
+  BlendRatios r = uniform_ratios(shape, 1.0 / k, 1.0 / k, 1.0 / k);
+  const bool all_given = args.has("--stop-time") && args.has("--stop-pose") && args.has("--style");
+  if (session && session->ratios) {
+    if (all_given) {
+      r.style_gain = session->ratios->style_gain;
+    } else if (std::string p = validate_ratios(*session->ratios, shape); !p.empty()) {
+      return Error{session_path, 0, "its ratios do not fit the analysis: " + p};
+    } else {
+      r = *session->ratios;
+    }
+  }
+  const std::pair<const char*, std::vector<double> ListRatios::*> aspects[] = {
+      {"--stop-time", &ListRatios::stop_time},
+      {"--stop-pose", &ListRatios::stop_pose},
+      {"--style", &ListRatios::style}};
+  for (const auto& [name, aspect] : aspects)
+    if (auto v = args.value(name))
+      set_every_entry(r, aspect, performer_weights(k, *parse_double(*v)));
+  if (auto g = args.value("--style-gain")) r.style_gain = *parse_double(*g);
+  return r;
+}
+
+// True when `path` names one of `inputs` (empty entries are ignored).
+bool overwrites_input(const std::string& path, const std::vector<std::string>& inputs) {
+  for (const std::string& in : inputs)
+    if (!in.empty() && same_file(in, path)) return true;
+  return false;
+}
+
+}  // namespace
+
+int run_blend(const std::vector<std::string>& raw) {
+  ArgSpec spec{{"-o", "--session", "--stop-time", "--stop-pose", "--style", "--style-gain",
+                "--save-session"},
+               {}};
+  add_analysis_args(spec);
+  std::string error;
+  auto args = parse_args(raw, spec, error);
+  if (!args) return usage_error(error, kUsage);
+  const auto out = args->value("-o");
+  if (!out) return usage_error("blend needs an output file: -o OUT.bvh, .glb or .gltf", kUsage);
+  const std::string ext = file_extension(*out);
+  if (ext != ".bvh" && ext != ".glb" && ext != ".gltf")
+    return usage_error(*out + ": the output must be .bvh, .glb or .gltf", kUsage);
+  if (!check_ratio_options(*args, error)) return usage_error(error, kUsage);
+
+  std::optional<Session> session;
+  const std::string session_path = args->value("--session").value_or("");
+  if (!session_path.empty()) {
+    auto s = load_session(session_path);
+    if (!s) return fail(s.error().what());
+    session = std::move(s.value());
+  }
+  std::vector<std::string> files = args->positional;
+  if (files.empty() && session) files = session->inputs;
+  if (files.size() < 2) return usage_error("blend needs at least two input files", kUsage);
+  if (session && !args->positional.empty() && files.size() != session->inputs.size())
+    return usage_error("the session has " + std::to_string(session->inputs.size()) +
+                           " inputs, the command line gives " + std::to_string(files.size()),
+                       kUsage);
+  std::string skeleton_path;
+  auto options = merged_options(*args, session ? &*session : nullptr,
+                                static_cast<int>(files.size()), skeleton_path, error);
+  if (!options) return usage_error(error, kUsage);
+
+  // Nothing written may replace a file the blend is made from (or the other output).
+  std::vector<std::string> sources = files;
+  sources.push_back(session_path);
+  sources.push_back(skeleton_path);
+  const std::string save_path = args->value("--save-session").value_or("");
+  if (overwrites_input(*out, sources)) return fail(*out + ": refusing to overwrite an input file");
+  if (!save_path.empty() &&
+      (overwrites_input(save_path, files) || overwrites_input(save_path, {skeleton_path, *out})))
+    return fail(save_path + ": refusing to overwrite an input file");
+
+  auto performers = load_inputs(files);
+  if (!performers) return fail(performers.error().what());
+  auto analysis = analyze(std::move(performers.value()), *options);
+  if (!analysis) return fail(analysis.error().what());
+  for (const std::string& w : analysis->warnings) std::cerr << "kosei-cli: warning: " << w << "\n";
+  auto shape = ratio_shape(*analysis);
+  if (!shape) return fail(shape.error().what());
+  auto ratios = blend_ratios(*args, *shape, session ? &*session : nullptr, session_path);
+  if (!ratios) return fail(ratios.error().what());
+  if (std::string p = validate_ratios(*ratios, *shape); !p.empty()) return fail(p);
+
+  const auto start = std::chrono::steady_clock::now();
+  auto motion = synthesise(*analysis, *ratios);
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (!motion) return fail(motion.error().what());
+  if (Status s = save_motion(*motion, *out, sources); !s) return fail(s.error().what());
+  if (!save_path.empty()) {
+    Session saved{files, *options, skeleton_path, *ratios};
+    saved.options.reference_skeleton.reset();
+    if (Status s = save_session(saved, save_path); !s) return fail(s.error().what());
+  }
+  nlohmann::ordered_json summary;
+  summary["output"] = *out;
+  summary["frames"] = motion->frame_count;
+  summary["fps"] = motion->fps();
+  summary["duration_s"] = motion->duration();
+  summary["performers"] = shape->performers;
+  summary["segments"] = shape->body_segments;
+  summary["synthesis_ms"] = ms;
+  std::cout << summary.dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace kosei::cli

@@ -48,7 +48,8 @@ bool read_effector(const Args& args, AnalysisOptions& o, std::string& error) {
   BodyPart part{};
   if (!parse_body_part(*e, part) ||
       std::find(kLimbParts.begin(), kLimbParts.end(), part) == kLimbParts.end()) {
-    error = "--effector must be left_hand, right_hand, left_foot, right_foot or all, got '" + *e + "'";
+    error =
+        "--effector must be left_hand, right_hand, left_foot, right_foot or all, got '" + *e + "'";
     return false;
   }
   o.effectors = {part};
@@ -68,6 +69,16 @@ bool read_index(const std::string& name, const std::string& value, int count, in
 }
 
 }  // namespace
+
+Result<std::vector<NamedMotion>> load_performances(const std::vector<std::string>& paths) {
+  std::vector<NamedMotion> out;
+  for (const std::string& path : paths) {
+    Result<Motion> m = load_motion(path);
+    if (!m) return m.error();
+    out.push_back({path, std::move(m.value())});
+  }
+  return out;
+}
 
 std::optional<AnalysisOptions> analysis_options(const Args& args, int count, std::string& error) {
   AnalysisOptions o;

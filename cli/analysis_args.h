@@ -17,6 +17,9 @@ void add_analysis_args(ArgSpec& spec);
 // performers (for range checks of --mirror and --reference).
 std::optional<AnalysisOptions> analysis_options(const Args& args, int count, std::string& error);
 
+// Loads every file in `paths` (any format load_motion() reads), named by its path.
+Result<std::vector<NamedMotion>> load_performances(const std::vector<std::string>& paths);
+
 // Help text for the options above.
 extern const char* const kAnalysisUsage;
 

@@ -25,16 +25,6 @@ double peak_rss_mb() {
 
 }  // namespace
 
-static Result<std::vector<NamedMotion>> load_performers(const std::vector<std::string>& paths) {
-  std::vector<NamedMotion> out;
-  for (const std::string& path : paths) {
-    Result<Motion> m = load_motion(path);
-    if (!m) return m.error();
-    out.push_back({path, std::move(m.value())});
-  }
-  return out;
-}
-
 int run_analyze(const std::vector<std::string>& raw) {
   ArgSpec spec{{"-o"}, {"--timings"}};
   add_analysis_args(spec);
@@ -44,7 +34,7 @@ int run_analyze(const std::vector<std::string>& raw) {
   if (args->positional.size() < 2) return usage_error("analyze needs at least two files", kUsage);
   auto options = analysis_options(*args, static_cast<int>(args->positional.size()), error);
   if (!options) return usage_error(error, kUsage);
-  auto performers = load_performers(args->positional);
+  auto performers = load_performances(args->positional);
   if (!performers) return fail(performers.error().what());
   auto analysis = analyze(std::move(performers.value()), *options);
   if (!analysis) return fail(analysis.error().what());

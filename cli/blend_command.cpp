@@ -96,16 +96,6 @@ std::optional<AnalysisOptions> merged_options(const Args& args, const Session* s
   return o;
 }
 
-Result<std::vector<NamedMotion>> load_inputs(const std::vector<std::string>& paths) {
-  std::vector<NamedMotion> out;
-  for (const std::string& path : paths) {
-    Result<Motion> m = load_motion(path);
-    if (!m) return m.error();
-    out.push_back({path, std::move(m.value())});
-  }
-  return out;
-}
-
 // The ratios: the session's (checked against the analysis; not needed when the command line
 // gives all three aspects) or an equal blend, then the command line's uniform ratios and gain.
 Result<BlendRatios> blend_ratios(const Args& args, const RatioShape& shape, const Session* session,
@@ -186,7 +176,7 @@ int run_blend(const std::vector<std::string>& raw) {
       (overwrites_input(save_path, files) || overwrites_input(save_path, {skeleton_path, *out})))
     return fail(save_path + ": refusing to overwrite an input file");
 
-  auto performers = load_inputs(files);
+  auto performers = load_performances(files);
   if (!performers) return fail(performers.error().what());
   auto analysis = analyze(std::move(performers.value()), *options);
   if (!analysis) return fail(analysis.error().what());

@@ -18,14 +18,16 @@ using Clock = std::chrono::steady_clock;
 // Records the time of consecutive stages.
 class StageClock {
  public:
-  explicit StageClock(std::vector<StageTiming>& out) : out_(out), start_(Clock::now()), last_(start_) {}
+  explicit StageClock(std::vector<StageTiming>& out)
+      : out_(out), start_(Clock::now()), last_(start_) {}
   void lap(const std::string& stage) {
     const auto now = Clock::now();
     out_.push_back({stage, std::chrono::duration<double, std::milli>(now - last_).count()});
     last_ = now;
   }
   void total() {
-    out_.push_back({"total", std::chrono::duration<double, std::milli>(Clock::now() - start_).count()});
+    out_.push_back(
+        {"total", std::chrono::duration<double, std::milli>(Clock::now() - start_).count()});
   }
 
  private:
@@ -44,11 +46,11 @@ Status validate_options(int count, const AnalysisOptions& o) {
     return Error{"", 0, "reference performer " + std::to_string(o.reference) + " does not exist"};
   for (int k : o.mirrored)
     if (k < 0 || k >= count)
-      return Error{"", 0, "cannot mirror performer " + std::to_string(k) + ": there are " +
-                              std::to_string(count) + " performers (counting from 0)"};
+      return Error{"", 0,
+                   "cannot mirror performer " + std::to_string(k) + ": there are " +
+                       std::to_string(count) + " performers (counting from 0)"};
   if (o.effectors.empty() && !o.per_part) return Error{"", 0, "no end effector chosen"};
-  if (!(o.dtw.alpha >= 0.0 && o.dtw.alpha <= 1.0))
-    return Error{"", 0, "alpha must lie in [0, 1]"};
+  if (!(o.dtw.alpha >= 0.0 && o.dtw.alpha <= 1.0)) return Error{"", 0, "alpha must lie in [0, 1]"};
   if (!(o.dtw.beta >= 0.0) || !std::isfinite(o.dtw.beta))
     return Error{"", 0, "beta must be a finite number >= 0"};
   if (o.mixture.components < 0) return Error{"", 0, "number of segments must be >= 0"};
@@ -71,7 +73,8 @@ Result<PerformerAnalysis> load_performer(NamedMotion& input, bool mirror, double
   if (input.motion.frame_count < 2) return performer_error(input, "needs at least two frames");
   BodyMap map = find_body_map(input.motion.skeleton);
   if (!map.complete())
-    return performer_error(input, "cannot find the waist, both hands and both feet in the skeleton");
+    return performer_error(input,
+                           "cannot find the waist, both hands and both feet in the skeleton");
   Motion m = mirror ? mirror_motion(input.motion, map) : std::move(input.motion);
   if (std::abs(m.fps() - fps) > 1e-9 * fps) m = resample(m, fps);
   p.motion = std::move(m);

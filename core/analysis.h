@@ -50,8 +50,8 @@ inline MixtureOptions default_analysis_mixture() {
 }
 
 struct AnalysisOptions {
-  int reference = 0;               // index of the reference performer
-  std::vector<int> mirrored;       // performers mirrored left/right before anything else
+  int reference = 0;          // index of the reference performer
+  std::vector<int> mirrored;  // performers mirrored left/right before anything else
   // Normalise link lengths to this skeleton (joints matched by name) instead of the reference
   // performer's own.
   std::optional<Skeleton> reference_skeleton;
@@ -74,10 +74,10 @@ struct AnalysisOptions {
 // One performer after analysis.
 struct PerformerAnalysis {
   std::string name;
-  int source_frames = 0;     // as loaded
-  double source_fps = 0.0;   // as loaded
+  int source_frames = 0;    // as loaded
+  double source_fps = 0.0;  // as loaded
   bool mirrored = false;
-  Motion motion;             // prepared: mirrored, resampled, normalised, placed on the floor
+  Motion motion;  // prepared: mirrored, resampled, normalised, placed on the floor
   BodyMap map;
   EffectorVelocities velocities;  // of the alignment effectors
   // Stop frames of the whole body (the main segmentation), strictly increasing, 0 first and
@@ -87,7 +87,7 @@ struct PerformerAnalysis {
   // body's. Outside per-part mode every entry equals segment_frames.
   std::array<std::vector<int>, kBodyPartCount> part_segment_frames;
   Decomposition decomposition;
-  double max_reconstruction_error_rad = 0.0;  // basic (+) style against the prepared motion
+  double max_reconstruction_error_rad = 0.0;   // basic (+) style against the prepared motion
   double max_root_reconstruction_error = 0.0;  // file units
 };
 
@@ -106,7 +106,7 @@ struct TimelineSegmentation {
   std::vector<BodyPart> effectors;  // whose speeds were summed
   std::vector<double> speed_curve;  // summed normalised speed per timeline step
   GaussianMixture mixture;
-  SegmentBoundaries boundaries;     // in timeline steps
+  SegmentBoundaries boundaries;                    // in timeline steps
   std::vector<std::vector<int>> performer_frames;  // [k]: boundaries as frames of performer k
 };
 
@@ -123,8 +123,8 @@ struct Analysis {
   // frame of k}); default-constructed for the reference itself.
   std::vector<DtwResult> alignments;
   Timeline timeline;
-  TimelineSegmentation body;                  // the main segmentation
-  std::vector<TimelineSegmentation> limbs;    // per-part mode: one per kLimbParts entry
+  TimelineSegmentation body;                // the main segmentation
+  std::vector<TimelineSegmentation> limbs;  // per-part mode: one per kLimbParts entry
   // The earlier method (speed minima) on the reference's own speed curve.
   SegmentBoundaries baseline;
   double max_reconstruction_error_rad = 0.0;  // over all performers

@@ -66,7 +66,8 @@ nlohmann::ordered_json analysis_json(const Analysis& a, const AnalysisJsonOption
   j["reference"] = a.reference;
   j["fps"] = a.fps;
   j["performers"] = nlohmann::ordered_json::array();
-  for (const PerformerAnalysis& p : a.performers) j["performers"].push_back(performer_json(p, per_part));
+  for (const PerformerAnalysis& p : a.performers)
+    j["performers"].push_back(performer_json(p, per_part));
   j["alignments"] = nlohmann::ordered_json::array();
   for (size_t k = 0; k < a.alignments.size(); ++k) {
     if (static_cast<int>(k) == a.reference)

@@ -25,21 +25,31 @@ using Vec3 = Eigen::Vector3d;
 using Quat = Eigen::Quaterniond;
 
 inline constexpr double kPi = std::numbers::pi;
-inline double deg_to_rad(double d) { return d * (kPi / 180.0); }
-inline double rad_to_deg(double r) { return r * (180.0 / kPi); }
+inline double deg_to_rad(double d) {
+  return d * (kPi / 180.0);
+}
+inline double rad_to_deg(double r) {
+  return r * (180.0 / kPi);
+}
 
 enum class Axis : int { X = 0, Y = 1, Z = 2 };
 
-inline Vec3 axis_vector(Axis a) { return Vec3::Unit(static_cast<int>(a)); }
+inline Vec3 axis_vector(Axis a) {
+  return Vec3::Unit(static_cast<int>(a));
+}
 
-inline Quat quat_identity() { return Quat::Identity(); }
+inline Quat quat_identity() {
+  return Quat::Identity();
+}
 
 // Rotation by `angle` radians about the unit axis `a`.
 inline Quat quat_axis_angle(Axis a, double angle) {
   return Quat(Eigen::AngleAxisd(angle, axis_vector(a)));
 }
 
-inline double quat_dot(const Quat& a, const Quat& b) { return a.coeffs().dot(b.coeffs()); }
+inline double quat_dot(const Quat& a, const Quat& b) {
+  return a.coeffs().dot(b.coeffs());
+}
 
 // The angle (radians, in [0, pi]) of the rotation taking a to b, independent of sign. Computed
 // from the relative rotation with atan2, accurate to rounding even for tiny angles (acos of the

@@ -14,7 +14,8 @@ struct Motion {
   Skeleton skeleton;
   double frame_time = 1.0 / 120.0;  // seconds between frames (> 0)
   int frame_count = 0;
-  // The root joint's local translation per frame (replaces skeleton.offsets[0]); frame_count entries.
+  // The root joint's local translation per frame (replaces skeleton.offsets[0]); frame_count
+  // entries.
   std::vector<Vec3> root_positions;
   // Local unit rotation of every joint relative to its parent; frame_count * joint_count entries,
   // frame-major: rotations[f * J + j].

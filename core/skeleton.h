@@ -13,10 +13,21 @@
 namespace kosei {
 
 // One animated degree of freedom of a joint, as BVH names them.
-enum class Channel : std::uint8_t { Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation };
+enum class Channel : std::uint8_t {
+  Xposition,
+  Yposition,
+  Zposition,
+  Xrotation,
+  Yrotation,
+  Zrotation
+};
 
-inline bool channel_is_rotation(Channel c) { return c >= Channel::Xrotation; }
-inline Axis channel_axis(Channel c) { return static_cast<Axis>(static_cast<int>(c) % 3); }
+inline bool channel_is_rotation(Channel c) {
+  return c >= Channel::Xrotation;
+}
+inline Axis channel_axis(Channel c) {
+  return static_cast<Axis>(static_cast<int>(c) % 3);
+}
 const char* channel_name(Channel c);  // "Xposition", ..., "Zrotation"
 
 // Joints are stored depth-first: parents[0] == -1 and parents[j] < j for every other joint, so

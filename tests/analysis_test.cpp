@@ -21,7 +21,8 @@ struct Score {
 };
 
 // Interior boundaries matched one to one within `tolerance` frames (greedy in order).
-Score match_boundaries(const std::vector<int>& found, const std::vector<int>& truth, int tolerance) {
+Score match_boundaries(const std::vector<int>& found, const std::vector<int>& truth,
+                       int tolerance) {
   std::vector<int> f(found.begin() + 1, found.end() - 1);
   std::vector<int> t(truth.begin() + 1, truth.end() - 1);
   std::vector<bool> used(t.size(), false);
@@ -68,7 +69,9 @@ Motion time_warped(const Motion& m, double (*warp)(double)) {
   return out;
 }
 
-double smooth_warp(double u) { return u + 0.08 * std::sin(kPi * u) * std::sin(kPi * u) * (1 - u); }
+double smooth_warp(double u) {
+  return u + 0.08 * std::sin(kPi * u) * std::sin(kPi * u) * (1 - u);
+}
 
 TEST(Analysis, RefusesBadInputsWithClearMessages) {
   auto one = demo_inputs();
@@ -128,8 +131,8 @@ TEST(Analysis, DemoBoundariesMatchTheGroundTruthStopTimes) {
   auto r = analyze({{pair[0].name, pair[0].motion}, {pair[1].name, pair[1].motion}});
   ASSERT_TRUE(r.ok()) << r.error().what();
   for (int k = 0; k < 2; ++k) {
-    const Score s = match_boundaries(r->performers[k].segment_frames,
-                                     pair[k].truth.stop_frames[kLeftHand], 5);
+    const Score s =
+        match_boundaries(r->performers[k].segment_frames, pair[k].truth.stop_frames[kLeftHand], 5);
     RecordProperty("precision_" + std::to_string(k), std::to_string(s.precision));
     RecordProperty("recall_" + std::to_string(k), std::to_string(s.recall));
     EXPECT_GE(s.precision, 0.9) << pair[k].name;
@@ -145,8 +148,8 @@ TEST(Analysis, EmBoundariesStayPutUnderNoiseWhileTheBaselineOverSegments) {
   auto a = analyze(demo_inputs(quiet));
   auto b = analyze(demo_inputs(noisy));
   ASSERT_TRUE(a.ok() && b.ok());
-  const Score s = match_boundaries(b->performers[0].segment_frames,
-                                   a->performers[0].segment_frames, 5);
+  const Score s =
+      match_boundaries(b->performers[0].segment_frames, a->performers[0].segment_frames, 5);
   EXPECT_GE(s.precision, 0.9);
   EXPECT_GE(s.recall, 0.9);
   // The speed-minima baseline finds several times more segments than there are movements, and
@@ -174,7 +177,8 @@ TEST(Analysis, ThreePerformersShareOneSegmentationWithTheirOwnStopTimes) {
   other.seed = 7;
   auto pair = generate_demo_pair();
   auto third = generate_demo_pair(other);
-  std::vector<NamedMotion> in = {{"a", pair[0].motion}, {"b", pair[1].motion}, {"c", third[1].motion}};
+  std::vector<NamedMotion> in = {
+      {"a", pair[0].motion}, {"b", pair[1].motion}, {"c", third[1].motion}};
   auto r = analyze(in);
   ASSERT_TRUE(r.ok()) << r.error().what();
   ASSERT_EQ(r->performers.size(), 3u);
@@ -186,8 +190,8 @@ TEST(Analysis, ThreePerformersShareOneSegmentationWithTheirOwnStopTimes) {
     EXPECT_EQ(f.back(), r->performers[k].motion.frame_count - 1);
   }
   // Performer b's stop times recover its ground truth as well as in the pair analysis.
-  const Score s = match_boundaries(r->performers[1].segment_frames,
-                                   pair[1].truth.stop_frames[kLeftHand], 5);
+  const Score s =
+      match_boundaries(r->performers[1].segment_frames, pair[1].truth.stop_frames[kLeftHand], 5);
   EXPECT_GE(s.recall, 0.8);
   EXPECT_NE(r->performers[1].segment_frames, r->performers[2].segment_frames);
 }
@@ -210,7 +214,8 @@ TEST(Analysis, SalsaPairWithTheFollowerMirroredReconstructsExactly) {
   KOSEI_REQUIRE_FILE(b);
   AnalysisOptions o;
   o.mirrored = {1};
-  auto r = analyze({{a, load("cmu-salsa/60_10_scaled.bvh")}, {b, load("cmu-salsa/61_10_scaled.bvh")}}, o);
+  auto r = analyze(
+      {{a, load("cmu-salsa/60_10_scaled.bvh")}, {b, load("cmu-salsa/61_10_scaled.bvh")}}, o);
   ASSERT_TRUE(r.ok()) << r.error().what();
   EXPECT_TRUE(r->performers[1].mirrored);
   // About a dozen movements in 10 s, far fewer than the speed minima.

@@ -19,35 +19,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
+using testing::CliRun;
+using testing::quoted;
 
-// Runs kosei-cli with `args` (already shell-quoted where needed).
 CliRun cli(const std::string& args) {
-  const auto dir = testing::temp_dir("cli-blend-run");
-  const std::string err_path = (dir / "stderr.txt").string();
-  const std::string command = std::string(KOSEI_CLI_PATH) + " " + args + " 2>" + err_path;
-  CliRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err_path);
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  return r;
-}
-
-std::string quoted(const std::string& s) {
-  return "'" + s + "'";
-}
-std::string quoted(const fs::path& p) {
-  return quoted(p.string());
+  return testing::run_cli(args);
 }
 
 std::string contents(const fs::path& p) {

@@ -1,7 +1,12 @@
 #include "tests/test_data.h"
 
+#include <sys/wait.h>
+
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <random>
 
 namespace kosei::testing {
@@ -29,8 +34,8 @@ bool in_ci() {
 
 std::filesystem::path temp_dir(const std::string& tag) {
   std::random_device rd;
-  auto dir = std::filesystem::temp_directory_path() /
-             ("kosei-test-" + tag + "-" + std::to_string(rd()));
+  auto dir =
+      std::filesystem::temp_directory_path() / ("kosei-test-" + tag + "-" + std::to_string(rd()));
   std::filesystem::create_directories(dir);
   return dir;
 }
@@ -55,6 +60,27 @@ double vertical_extent(const Motion& m) {
     h = std::max(h, hi - lo);
   }
   return h;
+}
+
+CliRun run_cli(const std::string& args) {
+  const auto dir = temp_dir("cli-run");
+  const std::string err_path = (dir / "stderr.txt").string();
+  const std::string command = std::string(KOSEI_CLI_PATH) + " " + args + " 2>" + err_path;
+  CliRun r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream e(err_path);
+  r.err.assign(std::istreambuf_iterator<char>(e), {});
+  return r;
+}
+
+std::string quoted(const std::string& s) {
+  return "'" + s + "'";
 }
 
 }  // namespace kosei::testing

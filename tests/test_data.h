@@ -34,13 +34,28 @@ const std::array<DemoPerformer, 2>& cached_demo_pair();
 // The largest vertical extent of the joints over all frames (a simple height for tolerances).
 double vertical_extent(const Motion& motion);
 
+// The result of running kosei-cli.
+struct CliRun {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+// Runs kosei-cli (the build's KOSEI_CLI_PATH) with `args`, already shell-quoted where needed.
+CliRun run_cli(const std::string& args);
+// `s` in single quotes, for a shell command line (paths here contain no quotes).
+std::string quoted(const std::string& s);
+inline std::string quoted(const std::filesystem::path& p) {
+  return quoted(p.string());
+}
+
 }  // namespace kosei::testing
 
 // Skips (developer machine) or fails (CI) the current test when `path` does not exist.
-#define KOSEI_REQUIRE_FILE(path)                                                 \
-  do {                                                                           \
-    if (!std::filesystem::exists(path)) {                                        \
+#define KOSEI_REQUIRE_FILE(path)                                                    \
+  do {                                                                              \
+    if (!std::filesystem::exists(path)) {                                           \
       if (::kosei::testing::in_ci()) FAIL() << "missing test data file " << (path); \
-      GTEST_SKIP() << "missing test data file " << (path);                       \
-    }                                                                            \
+      GTEST_SKIP() << "missing test data file " << (path);                          \
+    }                                                                               \
   } while (0)

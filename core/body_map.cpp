@@ -1,5 +1,7 @@
 #include "core/body_map.h"
 
+#include "core/json_error.h"
+
 #include <algorithm>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -415,32 +417,14 @@ std::string worst_method(const std::array<Level, kBodyPartCount>& levels) {
   return kLevelNames[worst == kNone ? kByTopology : worst];
 }
 
-// 1-based line of the byte position nlohmann::json reports (the count of bytes read, the
-// offending one included).
-int line_at(const std::string& text, size_t byte) {
-  const size_t end = std::min(byte > 0 ? byte - 1 : 0, text.size());
-  return 1 +
-         static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(end), '\n'));
-}
-
-// The parser's message without its "[json.exception...] parse error at line L, column C: " head.
-std::string json_message(const std::string& what) {
-  std::string out = what;
-  if (const size_t bracket = out.find("] "); bracket != std::string::npos)
-    out = out.substr(bracket + 2);
-  if (out.rfind("parse error", 0) == 0)
-    if (const size_t colon = out.find(": "); colon != std::string::npos)
-      out = out.substr(colon + 2);
-  return out;
-}
-
 Result<nlohmann::json> parse_override(const std::string& path) {
   Result<std::string> text = read_text_file(path);
   if (!text) return text.error();
   try {
     return nlohmann::json::parse(*text, nullptr, true, /*ignore_comments=*/true);
   } catch (const nlohmann::json::parse_error& e) {
-    return Error{path, line_at(*text, e.byte), "invalid JSON: " + json_message(e.what())};
+    return Error{path, json_line_at(*text, e.byte),
+                 "invalid JSON: " + json_error_message(e.what())};
   }
 }
 

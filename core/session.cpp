@@ -1,5 +1,7 @@
 #include "core/session.h"
 
+#include "core/json_error.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -155,14 +157,6 @@ class CountingIterator {
   size_t* furthest_;
 };
 
-// 1-based line of the byte position nlohmann::json reports (the count of bytes read, the
-// last one included).
-int line_at(std::string_view text, size_t byte) {
-  const size_t end = std::min(byte > 0 ? byte - 1 : 0, text.size());
-  return 1 +
-         static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(end), '\n'));
-}
-
 // Records the line of every value and key by JSON pointer ("/analysis/alpha").
 class LineRecorder : public nlohmann::json_sax<Json> {
  public:
@@ -201,7 +195,7 @@ class LineRecorder : public nlohmann::json_sax<Json> {
     for (const Level& l : stack_) p += "/" + (l.array ? std::to_string(l.index) : l.key);
     return p;
   }
-  void record() { lines[pointer()] = line_at(text_, *furthest_); }
+  void record() { lines[pointer()] = json_line_at(text_, *furthest_); }
   void next() {
     if (!stack_.empty() && stack_.back().array) ++stack_.back().index;
   }
@@ -424,17 +418,6 @@ Session read_session(const Reader& r, const Json& j, const fs::path& folder) {
   return s;
 }
 
-// The parser's message without its "[json.exception...] parse error at line L, column C: " head.
-std::string json_message(const std::string& what) {
-  std::string out = what;
-  if (const size_t bracket = out.find("] "); bracket != std::string::npos)
-    out = out.substr(bracket + 2);
-  if (out.rfind("parse error", 0) == 0)
-    if (const size_t colon = out.find(": "); colon != std::string::npos)
-      out = out.substr(colon + 2);
-  return out;
-}
-
 }  // namespace
 
 bool same_settings(const AnalysisOptions& a, const AnalysisOptions& b) {
@@ -470,7 +453,8 @@ Result<Session> parse_session(std::string_view text, const std::string& session_
   try {
     j = Json::parse(text);
   } catch (const Json::parse_error& e) {
-    return Error{session_path, line_at(text, e.byte), "invalid JSON: " + json_message(e.what())};
+    return Error{session_path, json_line_at(text, e.byte),
+                 "invalid JSON: " + json_error_message(e.what())};
   }
   const Reader reader(session_path, value_lines(text));
   try {

@@ -75,7 +75,12 @@ int run_viewer(const Options& options, AppState& state) {
     const auto now = Clock::now();
     const double seconds = std::chrono::duration<double>(now - last).count();
     last = now;
-    advance_playback(state.playback, make_timeline(state.performers), std::min(seconds, 0.1));
+    // With --frames (tests, scripted screenshots) playback steps one timeline frame per rendered
+    // frame, as headless does, so that frame N shows the same pose on any machine.
+    const PlaybackTimeline timeline = make_timeline(state.performers);
+    const double step = options.frames > 0 ? (frame > 0 ? timeline.frame_time : 0.0)
+                                           : std::min(seconds, 0.1);
+    advance_playback(state.playback, timeline, step);
 
     int width = 0, height = 0;
     glfwGetFramebufferSize(w.window, &width, &height);

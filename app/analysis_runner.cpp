@@ -20,6 +20,10 @@ AnalysisRequest make_analysis_request(const AppState& state) {
   o.dtw.beta = s.beta;
   o.mixture.components = s.gaussians;
   o.velocity.smoothing_s = s.smoothing_s;
+  if (s.per_part) {
+    o.per_part = true;
+    o.effectors.assign(kLimbParts.begin(), kLimbParts.end());
+  }
   return request;
 }
 
@@ -41,6 +45,8 @@ void AnalysisRunner::start(AnalysisRequest request) {
   job_ = std::make_unique<Job>();
   job_->started = std::chrono::steady_clock::now();
   done_ = false;
+  progress_ = 0.0;
+  request.options.progress = [this](double done) { progress_ = done; };
   worker_ = std::jthread([this, job = job_.get(), request = std::move(request)]() mutable {
     const auto begin = std::chrono::steady_clock::now();
     Result<Analysis> result = analyze(std::move(request.performers), request.options);
@@ -54,7 +60,7 @@ void AnalysisRunner::start(AnalysisRequest request) {
 
 void AnalysisRunner::publish_finished(AppState& state) {
   if (!job_ || !done_) return;
-  worker_.join();
+  if (worker_.joinable()) worker_.join();
   std::unique_ptr<Job> finished;
   {
     const std::lock_guard lock(mutex_);
@@ -74,11 +80,23 @@ void AnalysisRunner::publish_finished(AppState& state) {
     view.status.error = result.error().what();
     view.status.warnings.clear();
     view.result.reset();
+    state.blend.clear();
     return;
   }
   view.status.error.clear();
   view.status.warnings = result->warnings;
   view.result = std::make_shared<const Analysis>(std::move(result).value());
+  adopt_blend(state);
+}
+
+void adopt_blend(AppState& state) {
+  BlendEditView& edit = state.blend_view;
+  const Status s = state.blend.adopt(state.analysis.result, edit.pending);
+  edit.pending.reset();
+  edit.error = s ? "" : "blend: " + s.error().what();
+  if (state.blend.ready())
+    edit.list = std::clamp(edit.list, 0, list_count(state.blend.ratios()) - 1);
+  state.requests.relayout = true;
 }
 
 void AnalysisRunner::update(AppState& state) {
@@ -95,6 +113,7 @@ void AnalysisRunner::update(AppState& state) {
   publish_finished(state);
   AnalysisStatus& status = state.analysis.status;
   status.running = job_ != nullptr;
+  status.progress = job_ ? progress_.load() : 1.0;
   if (job_) {
     const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - job_->started;
     status.elapsed_s = elapsed.count();

@@ -40,6 +40,10 @@ struct AnalysisKey {
 };
 AnalysisKey analysis_key(const AppState& state);
 
+// Makes state.blend adopt state.analysis.result (with state.blend_view.pending, then cleared);
+// a failure goes to state.blend_view.error. Called when an analysis is published.
+void adopt_blend(AppState& state);
+
 class AnalysisRunner {
  public:
   AnalysisRunner() = default;
@@ -69,6 +73,7 @@ class AnalysisRunner {
 
   std::mutex mutex_;
   std::atomic<bool> done_{false};
+  std::atomic<double> progress_{0.0};       // of the running job, set by its progress callback
   std::unique_ptr<Job> job_;                // the running or finished job, null when idle
   std::optional<AnalysisRequest> pending_;  // submitted while job_ ran
   std::optional<AnalysisKey> submitted_;    // key of the latest submitted request

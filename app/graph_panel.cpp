@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <string>
 
+#include "app/figures.h"
 #include "app/plot_axes.h"
 #include "app/ui_analysis_options.h"
 
@@ -35,10 +36,11 @@ struct Cursor {
   std::vector<int> frames;  // every performer's aligned frame at `step`
 };
 
-Cursor playback_cursor(const Analysis& a, double time) {
+// `reference_frame`: the reference's frame at the playback time (figures.h reference_frame_now).
+Cursor playback_cursor(const Analysis& a, double reference_frame) {
   Cursor c;
   const int ref_frames = a.performers[static_cast<size_t>(a.reference)].motion.frame_count;
-  c.reference_frame = std::clamp(static_cast<int>(std::lround(time * a.fps)), 0, ref_frames - 1);
+  c.reference_frame = std::clamp(static_cast<int>(std::lround(reference_frame)), 0, ref_frames - 1);
   c.step = timeline_step_at(a.timeline, a.reference, c.reference_frame);
   for (int k = 0; k < static_cast<int>(a.performers.size()); ++k)
     c.frames.push_back(a.timeline.length() > 0 ? a.timeline.frame(c.step, k) : 0);
@@ -200,7 +202,7 @@ void draw_graphs(AppState& state, const Analysis& a) {
   const ImVec2 hi(lo.x + avail.x, lo.y + avail.y);
   const float square = std::min(avail.y, 0.32f * avail.x);
   const float left_hi = hi.x - square - kGap;
-  const Cursor cursor = playback_cursor(a, state.playback.time);
+  const Cursor cursor = playback_cursor(a, reference_frame_now(state));
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const int count = static_cast<int>(a.performers.size());
   const float speed_height = 0.56f * avail.y;

@@ -3,10 +3,16 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <string_view>
+#include <thread>
 
+#include "app/app_commands.h"
 #include "app/egl_context.h"
 #include "app/playback.h"
+#include "app/script_runner.h"
+#include "app/time_stats.h"
 #include "app/ui.h"
+#include "app/ui_window_rect.h"
 #include "app/viewer_frame.h"
 #include "core/analysis.h"
 #include "render/image_png.h"
@@ -17,10 +23,16 @@ namespace kosei {
 namespace {
 
 constexpr int kSamples = 4;  // MSAA; clamped to what the driver offers
+// The title of the analysis graphs' window (graph_panel.cpp), cropped for save_graphs FILE.png.
+constexpr const char* kGraphWindow = "Analysis";
 
 int fail(const std::string& message) {
   std::cerr << message << "\n";
   return 1;
+}
+
+bool ends_with(std::string_view text, std::string_view suffix) {
+  return text.size() >= suffix.size() && text.substr(text.size() - suffix.size()) == suffix;
 }
 
 // One line about the analysis shown in the screenshot (its error on stderr).
@@ -34,35 +46,111 @@ void report_analysis(const AnalysisView& analysis) {
               analysis.result->body.boundaries.segment_count());
 }
 
-// Renders the frames; returns the mean milliseconds per frame (CPU + GPU, glFinish each frame).
-double render_frames(const Options& options, AppState& state, ViewerResources& resources,
-                     UiContext& ui, Offscreen& target) {
-  using Clock = std::chrono::steady_clock;
-  double total_ms = 0.0;
-  // Frame -1 is a warm-up that is drawn over: ImGui sizes auto-fitting windows on their first
-  // frame and shows them from the second, and a one-frame screenshot should show the UI too.
-  for (int i = -1; i < options.frames; ++i) {
-    const PlaybackTimeline timeline = make_timeline(state.performers);
-    if (i > 0) advance_playback(state.playback, timeline, timeline.frame_time);
-    const auto frame_start = Clock::now();
-    target.bind();
-    ui.begin_headless_frame(target.width(), target.height(),
-                            static_cast<float>(timeline.frame_time));
-    render_viewer_frame(state, resources, target.width(), target.height(), ViewInput{});
-    ui.end_frame();
-    glFinish();
-    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count();
-    // After the warm-up frame (which started the analysis) wait for it, so that every measured
-    // frame and the screenshot show the finished analysis, whatever the machine's speed.
-    if (i < 0) {
-      resources.analysis.wait(state);
-      continue;
-    }
-    total_ms += ms;
-    state.stats.frame_ms = state.stats.rendered == 0 ? ms : 0.9 * state.stats.frame_ms + 0.1 * ms;
-    ++state.stats.rendered;
+// The rows and columns of `rect` out of a `width`-pixel-wide RGBA image.
+std::vector<std::uint8_t> crop(const std::vector<std::uint8_t>& rgba, int width,
+                               const PixelRect& rect) {
+  std::vector<std::uint8_t> out;
+  out.reserve(static_cast<size_t>(rect.width) * static_cast<size_t>(rect.height) * 4);
+  for (int y = rect.y; y < rect.y + rect.height; ++y) {
+    const auto row = rgba.begin() + (static_cast<std::ptrdiff_t>(y) * width + rect.x) * 4;
+    out.insert(out.end(), row, row + static_cast<std::ptrdiff_t>(rect.width) * 4);
   }
-  return total_ms / options.frames;
+  return out;
+}
+
+// The headless render loop: one frame at a time into the offscreen target, with the captures
+// the UI or a script requested.
+class HeadlessHost final : public ScriptHost {
+ public:
+  HeadlessHost(ViewerResources& resources, UiContext& ui, Offscreen& target)
+      : resources_(resources), ui_(ui), target_(target) {}
+
+  // Polls the runner rather than AnalysisRunner::wait(), which joins the finished worker twice
+  // (std::system_error "Invalid argument").
+  void wait_for_analysis(AppState& state) override {
+    resources_.analysis.update(state);
+    while (state.analysis.status.running) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      resources_.analysis.update(state);
+    }
+  }
+
+  double render_frame(AppState& state, bool advance) override {
+    using Clock = std::chrono::steady_clock;
+    const PlaybackTimeline timeline = make_timeline(state);
+    if (advance) advance_playback(state.playback, timeline, timeline.frame_time);
+    carry_out_file_requests(state);
+    const auto start = Clock::now();
+    target_.bind();
+    ui_.begin_headless_frame(target_.width(), target_.height(),
+                             static_cast<float>(timeline.frame_time));
+    render_viewer_frame(state, resources_, target_.width(), target_.height(), ViewInput{});
+    ui_.end_frame();
+    glFinish();
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    FrameStats& stats = state.stats;
+    stats.frame_ms = stats.rendered == 0 ? ms : 0.9 * stats.frame_ms + 0.1 * ms;
+    ++stats.rendered;
+    take_captures(state);
+    return ms;
+  }
+
+ private:
+  // requests.screenshot (the whole frame) and a .png requests.save_graphs (the graph window).
+  void take_captures(AppState& state) {
+    Requests& r = state.requests;
+    const bool graphs = ends_with(r.save_graphs, ".png");
+    if (r.screenshot.empty() && !graphs) return;
+    const std::vector<std::uint8_t> pixels = target_.read_rgba();
+    if (!r.screenshot.empty())
+      write(state, r.screenshot, target_.width(), target_.height(), pixels);
+    if (graphs) save_graphs(state, r.save_graphs, pixels);
+    r.screenshot.clear();
+    if (graphs) r.save_graphs.clear();
+  }
+
+  void save_graphs(AppState& state, const std::string& path,
+                   const std::vector<std::uint8_t>& pixels) {
+    PixelRect rect;
+    if (!ui_window_rect(kGraphWindow, target_.width(), target_.height(), rect)) {
+      notify(state, path + ": the analysis graphs are not shown (graphs off)", true);
+      return;
+    }
+    write(state, path, rect.width, rect.height, crop(pixels, target_.width(), rect));
+  }
+
+  static void write(AppState& state, const std::string& path, int width, int height,
+                    const std::vector<std::uint8_t>& rgba) {
+    if (Status s = write_png(path, width, height, rgba); !s)
+      notify(state, s.error().what(), true);
+    else
+      notify(state, "wrote " + path, false);
+  }
+
+  ViewerResources& resources_;
+  UiContext& ui_;
+  Offscreen& target_;
+};
+
+// Renders the warm-up frame, waits for the analysis, runs the script (reporting its failure)
+// and renders options.frames frames; returns their milliseconds (CPU + GPU, glFinish each
+// frame) and sets `script_ok`.
+std::vector<double> render_frames(const Options& options, AppState& state, HeadlessHost& host,
+                                  bool& script_ok) {
+  // The warm-up frame is drawn over: ImGui sizes auto-fitting windows on their first frame and
+  // shows them from the second, and a one-frame screenshot should show the UI too. It starts the
+  // analysis; waiting for it means every measured frame and the screenshot show the finished
+  // analysis, whatever the machine's speed.
+  host.render_frame(state, false);
+  host.wait_for_analysis(state);
+  script_ok = true;
+  if (Status s = run_script(options.script, state, host, std::cout); !s) {
+    std::cerr << s.error().what() << "\n";
+    script_ok = false;
+  }
+  std::vector<double> times;
+  for (int i = 0; i < options.frames; ++i) times.push_back(host.render_frame(state, i > 0));
+  return times;
 }
 
 }  // namespace
@@ -79,18 +167,23 @@ int run_headless(const Options& options, AppState& state) {
   UiContext ui;
   if (Status s = ui.init(nullptr); !s) return fail(s.error().what());
 
-  const double ms_per_frame = render_frames(options, state, resources, ui, target);
+  HeadlessHost host(resources, ui, target);
+  bool script_ok = true;
+  const TimeSummary times = summarise_times(render_frames(options, state, host, script_ok));
   if (std::string error = gl::check_error("headless rendering"); !error.empty())
     return fail("kosei: " + error);
   const std::vector<std::uint8_t> pixels = target.read_rgba();
   if (Status s = write_png(options.screenshot, target.width(), target.height(), pixels); !s)
     return fail("kosei: " + s.error().what());
-  std::printf("kosei: %d frames %dx%d (%dx MSAA, %s): %.2f ms per frame; wrote %s\n",
-              options.frames, target.width(), target.height(), target.samples(),
-              gl::context_description().c_str(), ms_per_frame, options.screenshot.c_str());
+  std::printf(
+      "kosei: %d frames %dx%d (%dx MSAA, %s): mean %.2f ms, median %.2f ms, p99 %.2f ms per "
+      "frame; wrote %s\n",
+      options.frames, target.width(), target.height(), target.samples(),
+      gl::context_description().c_str(), times.mean, times.median, times.p99,
+      options.screenshot.c_str());
   report_analysis(state.analysis);
   for (const std::string& e : state.errors) std::cerr << "kosei: error: " << e << "\n";
-  return state.errors.empty() ? 0 : 1;
+  return state.errors.empty() && script_ok ? 0 : 1;
 }
 
 }  // namespace kosei

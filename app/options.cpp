@@ -32,6 +32,13 @@ Result<Options> validate(Options options) {
       return option_error("--mirror " + std::to_string(index) + " names no performer (" +
                           std::to_string(performer_count) + " loaded, indices start at 0)");
   }
+  if (!options.script_file.empty()) {
+    if (!options.headless) return option_error("--script needs --headless");
+    if (options.frames <= 0) options.frames = 1;
+    Result<Script> script = load_script(options.script_file);
+    if (!script) return script.error();
+    options.script = std::move(script).value();
+  }
   if (options.headless && (options.screenshot.empty() || options.frames <= 0))
     return option_error("--headless needs --frames N and --screenshot OUT.png");
   return options;
@@ -50,10 +57,30 @@ const char* usage_text() {
          "  --screenshot F.png  write the last rendered frame to F.png\n"
          "  --headless          render offscreen without a window or X server (EGL);\n"
          "                      needs --frames and --screenshot\n"
+         "  --script FILE       with --headless: run the commands in FILE after the first frame\n"
+         "                      (and the analysis) and before the --frames N frames (default 1);\n"
+         "                      a failing command is reported as FILE:LINE: message and makes\n"
+         "                      kosei exit 1 after writing the screenshot\n"
          "  -h, --help          show this help\n"
          "mouse: left drag orbits, middle or shift+left drag pans, wheel zooms.\n"
          "keys: Space play/pause, Left/Right step one frame, Home go to the start,\n"
-         "      Tab show/hide the scene panel, G show/hide the analysis graphs.\n";
+         "      Tab show/hide the scene panel, G show/hide the analysis graphs.\n"
+         "script commands (one per line, # comments, \"quoted paths\", paths relative to the\n"
+         "script; ASPECT is stop_time, stop_pose or style; LIST 0 = body, 1.. = limbs; VALUE is\n"
+         "performer 0's weight in [-1, 2]):\n"
+         "  load FILE...   add FILE...   session FILE   mirror I on|off\n"
+         "  option effector NAME|per_part   option alpha X   option beta X\n"
+         "  option gaussians N|auto   option smoothing_ms X   option reference I\n"
+         "  wait            wait for the analysis (fails when it failed)\n"
+         "  set ASPECT ENTRY VALUE [LIST]   master ASPECT VALUE   gain VALUE (0..3)\n"
+         "  reset   undo   redo   (blend edits, undoable like the sliders)\n"
+         "  seek SECONDS   frame N   play   pause   speed X (0.05..4)\n"
+         "  view side_by_side|overlay   frame_all (fit the camera)\n"
+         "  ghost|blend|aligned|graphs|panel|sliders|follow on|off\n"
+         "  render N        render N frames, playback advancing one frame each\n"
+         "  screenshot FILE.png   export FILE.gltf|.glb|.bvh   save_session FILE.json\n"
+         "  save_graphs FILE.svg|.png   expect_ready (fails unless the blend is ready)\n"
+         "  measure_slider ASPECT ENTRY FROM TO STEPS [LIST]   time slider to re-rendered frame\n";
 }
 
 Result<Options> parse_options(const std::vector<std::string>& args) {
@@ -85,6 +112,10 @@ Result<Options> parse_options(const std::vector<std::string>& args) {
       auto v = value("an output path");
       if (!v) return v.error();
       options.screenshot = *v;
+    } else if (arg == "--script") {
+      auto v = value("a script file");
+      if (!v) return v.error();
+      options.script_file = *v;
     } else if (arg == "--size") {
       auto v = value("a size WxH");
       if (!v) return v.error();

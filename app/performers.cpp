@@ -55,7 +55,7 @@ double first_frame_stature(const Motion& motion) {
 
 }  // namespace
 
-void add_performer(AppState& state, std::string name, std::string source, Motion motion) {
+Performer make_performer(std::string name, std::string source, Motion motion, glm::vec3 colour) {
   Performer p;
   p.name = std::move(name);
   p.source = std::move(source);
@@ -65,10 +65,16 @@ void add_performer(AppState& state, std::string name, std::string source, Motion
   p.stature = first_frame_stature(motion);
   p.trail_joints = end_effectors(map);
   p.head_joint = map.joint(BodyPart::Head);
-  p.colour = performer_colour(static_cast<int>(state.performers.size()));
+  p.colour = colour;
   p.original = std::move(motion);
   p.motion = p.original;
-  state.performers.push_back(std::move(p));
+  return p;
+}
+
+void add_performer(AppState& state, std::string name, std::string source, Motion motion) {
+  const glm::vec3 colour = performer_colour(static_cast<int>(state.performers.size()));
+  state.performers.push_back(
+      make_performer(std::move(name), std::move(source), std::move(motion), colour));
   state.requests.relayout = true;
   state.requests.frame_camera = true;
 }

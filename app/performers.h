@@ -13,6 +13,9 @@ namespace kosei {
 // The colour of the performer at `index` (a palette that stays distinct on the dark theme).
 glm::vec3 performer_colour(int index);
 
+// A performer made from `motion`: height, unit, trail joints and head from its body map.
+Performer make_performer(std::string name, std::string source, Motion motion, glm::vec3 colour);
+
 // Appends a performer made from `motion` (height, unit, trail joints and colour computed here).
 void add_performer(AppState& state, std::string name, std::string source, Motion motion);
 

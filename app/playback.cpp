@@ -3,19 +3,37 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/figures.h"
+
 namespace kosei {
 
-PlaybackTimeline make_timeline(const std::vector<Performer>& performers) {
+namespace {
+
+// As long as the longest motion, stepping by the smallest frame time.
+PlaybackTimeline timeline_of(const std::vector<const Performer*>& shown) {
   PlaybackTimeline timeline;
-  if (performers.empty()) return timeline;
-  timeline.frame_time = performers.front().motion.frame_time;
-  for (const Performer& p : performers) {
-    timeline.duration = std::max(timeline.duration, p.motion.duration());
-    timeline.frame_time = std::min(timeline.frame_time, p.motion.frame_time);
+  if (shown.empty()) return timeline;
+  timeline.frame_time = shown.front()->motion.frame_time;
+  for (const Performer* p : shown) {
+    timeline.duration = std::max(timeline.duration, p->motion.duration());
+    timeline.frame_time = std::min(timeline.frame_time, p->motion.frame_time);
   }
   timeline.frame_count =
       1 + static_cast<int>(std::llround(timeline.duration / timeline.frame_time));
   return timeline;
+}
+
+}  // namespace
+
+PlaybackTimeline make_timeline(const std::vector<Performer>& performers) {
+  std::vector<const Performer*> shown;
+  for (const Performer& p : performers) shown.push_back(&p);
+  return timeline_of(shown);
+}
+
+PlaybackTimeline make_timeline(const AppState& state) {
+  if (playing_aligned(state)) return timeline_of({&state.blend_figure});
+  return timeline_of(figures(state));
 }
 
 namespace {

@@ -42,21 +42,6 @@ double PlotArea::data_x(float screen_x) const {
   return x0 + (x1 - x0) * static_cast<double>(screen_x - lo.x) / width;
 }
 
-std::vector<double> nice_ticks(double lo, double hi, int target) {
-  std::vector<double> ticks;
-  if (!(hi > lo) || target < 1) return ticks;
-  const double raw = (hi - lo) / target;
-  const double power = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = power;
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    step = m * power;
-    if (step >= raw) break;
-  }
-  for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step)
-    ticks.push_back(std::abs(t) < 1e-12 * step ? 0.0 : t);
-  return ticks;
-}
-
 PlotArea inset_plot(ImVec2 outer_lo, ImVec2 outer_hi, double x0, double x1, double y0, double y1,
                     bool x_labels) {
   PlotArea area;

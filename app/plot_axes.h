@@ -9,6 +9,8 @@
 #include <span>
 #include <vector>
 
+#include "core/plot_geometry.h"
+
 namespace kosei {
 
 // A rectangle of the screen showing data x in [x0, x1] left to right, y in [y0, y1] bottom to top.
@@ -21,9 +23,7 @@ struct PlotArea {
   bool contains(ImVec2 p) const { return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y; }
 };
 
-// About `target` round-numbered ticks (steps 1, 2 or 5 times a power of ten) inside [lo, hi];
-// empty when hi <= lo.
-std::vector<double> nice_ticks(double lo, double hi, int target);
+// Ticks come from core/plot_geometry.h nice_ticks() (the figures' SVG uses the same).
 
 // Shrinks `outer` by room for tick labels (left, bottom) and a title line (top), and returns the
 // plot area for the data ranges given.

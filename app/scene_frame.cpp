@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "app/figures.h"
 #include "app/playback.h"
 #include "app/scene_layout.h"
 
@@ -13,6 +14,7 @@ namespace {
 constexpr float kThicknessPerHeight = 0.022f;
 constexpr float kLabelClearance = 0.16f;  // metres above the top of the head
 constexpr int kMaxTrailPoints = 64;
+constexpr float kGhostOpacity = 0.35f;
 
 void append_trails(const Performer& p, int frame, const ViewOptions& view,
                    std::vector<Transform>& scratch, std::vector<Polyline>& out) {
@@ -38,31 +40,57 @@ void append_trails(const Performer& p, int frame, const ViewOptions& view,
 
 }  // namespace
 
+namespace {
+
+SkeletonStyle figure_style(const Performer& p, const ViewOptions& view) {
+  const float height_m = static_cast<float>(p.height * p.unit.metres_per_unit);
+  SkeletonStyle style;
+  style.colour = p.colour;
+  style.thickness = std::max(0.004f, kThicknessPerHeight * height_m) * view.bone_thickness;
+  style.head_joint = p.head_joint;
+  return style;
+}
+
+void add_label(const SkeletonPose& pose, const Performer& p, std::vector<Label>& out) {
+  if (pose.joints.empty()) return;
+  glm::vec3 top(0.0f, -1e30f, 0.0f);
+  glm::vec3 sum(0.0f);
+  for (const glm::vec4& joint : pose.joints) {
+    if (joint.y > top.y) top = glm::vec3(joint);
+    sum += glm::vec3(joint);
+  }
+  const glm::vec3 centre = sum / static_cast<float>(pose.joints.size());
+  out.push_back({{centre.x, top.y + kLabelClearance, centre.z}, p.name, p.colour});
+}
+
+// The blend's basic motion at the blend's frame and placement, translucent.
+void add_ghost(const AppState& state, int frame, std::vector<Transform>& scratch, SceneFrame& out) {
+  const Performer& ghost = state.ghost_figure;
+  if (ghost.motion.frame_count < 1) return;
+  world_transforms(ghost.motion, std::min(frame, ghost.motion.frame_count - 1), scratch);
+  SkeletonStyle style = figure_style(ghost, state.view);
+  style.opacity = kGhostOpacity;
+  out.poses.push_back(
+      make_skeleton_pose(ghost.motion.skeleton, scratch, placement(state.blend_figure), style));
+}
+
+}  // namespace
+
 void build_scene_frame(const AppState& state, std::vector<Transform>& scratch, SceneFrame& out) {
   out.poses.clear();
   out.trails.clear();
   out.labels.clear();
-  for (const Performer& p : state.performers) {
+  for (const Performer* figure : figures(state)) {
+    const Performer& p = *figure;
     if (!p.visible || p.motion.frame_count < 1) continue;
-    const int frame = frame_at(p.motion, state.playback.time);
+    const int frame = shown_frame(state, p);
     if (state.view.show_trails) append_trails(p, frame, state.view, scratch, out.trails);
     world_transforms(p.motion, frame, scratch);
-    const float height_m = static_cast<float>(p.height * p.unit.metres_per_unit);
-    SkeletonStyle style;
-    style.colour = p.colour;
-    style.thickness = std::max(0.004f, kThicknessPerHeight * height_m) * state.view.bone_thickness;
-    style.head_joint = p.head_joint;
-    out.poses.push_back(make_skeleton_pose(p.motion.skeleton, scratch, placement(p), style));
-    glm::vec3 top(0.0f, -1e30f, 0.0f);
-    glm::vec3 sum(0.0f);
-    for (const glm::vec4& joint : out.poses.back().joints) {
-      if (joint.y > top.y) top = glm::vec3(joint);
-      sum += glm::vec3(joint);
-    }
-    if (!out.poses.back().joints.empty()) {
-      const glm::vec3 centre = sum / static_cast<float>(out.poses.back().joints.size());
-      out.labels.push_back({{centre.x, top.y + kLabelClearance, centre.z}, p.name, p.colour});
-    }
+    out.poses.push_back(
+        make_skeleton_pose(p.motion.skeleton, scratch, placement(p), figure_style(p, state.view)));
+    add_label(out.poses.back(), p, out.labels);
+    if (figure == &state.blend_figure && state.view.show_ghost)
+      add_ghost(state, frame, scratch, out);
   }
 }
 

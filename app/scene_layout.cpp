@@ -4,6 +4,7 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "app/figures.h"
 #include "app/playback.h"
 #include "render/skeleton_renderer.h"
 
@@ -48,42 +49,47 @@ float travel_yaw(const Performer& p, std::vector<Transform>& scratch) {
   return -std::atan2(travel.x, travel.z);
 }
 
-void layout_side_by_side(AppState& state) {
+// The box a figure occupies in its lane (its sweep, or its first pose when it travels, then turned
+// to travel towards +Z), setting its yaw.
+Box lane_box(Performer& p, std::vector<Transform>& scratch) {
+  p.yaw = 0.0f;
+  Box lane = performer_sweep(p);
+  if (travels(lane) && p.motion.frame_count > 1) {
+    p.yaw = travel_yaw(p, scratch);
+    lane = pose_box(p, 0, placement(p, glm::vec3(0.0f)), scratch);
+  }
+  return lane;
+}
+
+float lane_width(const Box& b) {
+  return b.empty() ? kMinLaneWidth : std::max(kMinLaneWidth, b.hi.x - b.lo.x);
+}
+
+void layout_side_by_side(const std::vector<Performer*>& shown) {
   std::vector<Transform> scratch;
   std::vector<Box> lanes;
   float total = 0.0f;
-  for (Performer& p : state.performers) {
-    p.yaw = 0.0f;
-    Box lane = performer_sweep(p);
-    if (travels(lane) && p.motion.frame_count > 1) {
-      p.yaw = travel_yaw(p, scratch);
-      lane = pose_box(p, 0, placement(p, glm::vec3(0.0f)), scratch);
-    }
-    lanes.push_back(lane);
-    total += lane.empty() ? kMinLaneWidth : std::max(kMinLaneWidth, lane.hi.x - lane.lo.x);
+  for (Performer* p : shown) {
+    lanes.push_back(lane_box(*p, scratch));
+    total += lane_width(lanes.back());
   }
   total += kLaneGap * static_cast<float>(std::max<size_t>(lanes.size(), 1) - 1);
   float left = -0.5f * total;
   for (size_t i = 0; i < lanes.size(); ++i) {
-    const Box& b = lanes[i];
-    const float width = b.empty() ? kMinLaneWidth : std::max(kMinLaneWidth, b.hi.x - b.lo.x);
-    const glm::vec3 c = centre(b);
-    state.performers[i].offset = {left + 0.5f * width - c.x, 0.0f, -c.z};
+    const float width = lane_width(lanes[i]);
+    const glm::vec3 c = centre(lanes[i]);
+    shown[i]->offset = {left + 0.5f * width - c.x, 0.0f, -c.z};
     left += width + kLaneGap;
   }
 }
 
-void layout_as_captured(AppState& state) {
-  Box all;
-  for (Performer& p : state.performers) {
-    p.yaw = 0.0f;
-    const Box b = performer_sweep(p);
-    if (b.empty()) continue;
-    all.add(b.lo);
-    all.add(b.hi);
+// Every figure in the same place: each centred on the origin as it would be in its lane.
+void layout_overlaid(const std::vector<Performer*>& shown) {
+  std::vector<Transform> scratch;
+  for (Performer* p : shown) {
+    const glm::vec3 c = centre(lane_box(*p, scratch));
+    p->offset = {-c.x, 0.0f, -c.z};
   }
-  const glm::vec3 c = centre(all);
-  for (Performer& p : state.performers) p.offset = {-c.x, 0.0f, -c.z};
 }
 
 }  // namespace
@@ -120,15 +126,17 @@ Box performer_sweep(const Performer& performer) {
 }
 
 void layout_performers(AppState& state) {
+  const std::vector<Performer*> shown = figures(state);
   if (state.view.side_by_side)
-    layout_side_by_side(state);
+    layout_side_by_side(shown);
   else
-    layout_as_captured(state);
+    layout_overlaid(shown);
 }
 
 Box scene_box(const AppState& state) {
   Box box;
-  for (const Performer& p : state.performers) {
+  for (const Performer* figure : figures(state)) {
+    const Performer& p = *figure;
     if (!p.visible) continue;
     const Box sweep = performer_sweep(p);
     if (sweep.empty()) continue;
@@ -141,9 +149,10 @@ Box scene_box(const AppState& state) {
 Box current_box(const AppState& state) {
   Box box;
   std::vector<Transform> scratch;
-  for (const Performer& p : state.performers) {
+  for (const Performer* figure : figures(state)) {
+    const Performer& p = *figure;
     if (!p.visible || p.motion.frame_count < 1) continue;
-    add_pose(box, p, frame_at(p.motion, state.playback.time), placement(p), scratch);
+    add_pose(box, p, shown_frame(state, p), placement(p), scratch);
   }
   return box;
 }
@@ -152,9 +161,10 @@ glm::vec3 performers_centre(const AppState& state) {
   glm::vec3 sum(0.0f);
   int count = 0;
   std::vector<Transform> scratch;
-  for (const Performer& p : state.performers) {
+  for (const Performer* figure : figures(state)) {
+    const Performer& p = *figure;
     if (!p.visible || p.motion.frame_count < 1) continue;
-    const Box box = pose_box(p, frame_at(p.motion, state.playback.time), placement(p), scratch);
+    const Box box = pose_box(p, shown_frame(state, p), placement(p), scratch);
     if (box.empty()) continue;
     sum += centre(box);
     ++count;

@@ -34,20 +34,20 @@ glm::vec3 to_display(const Performer& performer, const Vec3& p);
 // display space with its yaw but without the lane offset.
 Box performer_sweep(const Performer& performer);
 
-// Sets every performer's yaw and offset. Side by side: a performer that travels is turned to
-// travel towards +Z (towards the default camera) and centred on its first pose, so that walkers
-// start side by side and walk the same way; others are centred on their sweep; lanes are packed
-// left to right along X with a gap and centred on the origin, Z centred on 0. Otherwise performers
-// keep their captured placement and heading, the group centred on the origin.
+// Sets every figure's yaw and offset (figures.h: the performers and the blend). A figure that
+// travels is turned to travel towards +Z (towards the default camera) and centred on its first
+// pose, so that walkers start side by side and walk the same way; others are centred on their
+// sweep. Side by side: lanes are packed left to right along X with a gap and centred on the
+// origin, Z centred on 0. Overlaid: every figure centred on the origin.
 void layout_performers(AppState& state);
 
-// The box of every visible performer over its whole motion, lane offsets included.
+// The box of every visible figure over its whole motion, lane offsets included.
 Box scene_box(const AppState& state);
 
-// The box of every visible performer's drawn bones at the current playback time.
+// The box of every visible figure's drawn bones at the current playback time.
 Box current_box(const AppState& state);
 
-// The mean of the visible performers' pose centres (the middle of each one's drawn bones) at the
+// The mean of the visible figures' pose centres (the middle of each one's drawn bones) at the
 // current playback time; the origin when none is visible.
 glm::vec3 performers_centre(const AppState& state);
 

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 
 #include "core/analysis.h"
@@ -19,7 +20,9 @@ const char* spinner() {
 void status_line(const AppState& state) {
   const AnalysisView& v = state.analysis;
   if (v.status.running) {
-    ImGui::Text("%s analysing... %.1f s", spinner(), v.status.elapsed_s);
+    char text[64];
+    std::snprintf(text, sizeof text, "%s analysing %.1f s", spinner(), v.status.elapsed_s);
+    ImGui::ProgressBar(static_cast<float>(v.status.progress), ImVec2(180.0f, 0.0f), text);
   } else if (!v.status.error.empty()) {
     ImGui::TextColored(ImVec4(1.0f, 0.5f, 0.46f, 1.0f), "analysis failed");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", v.status.error.c_str());
@@ -36,13 +39,20 @@ void status_line(const AppState& state) {
   }
 }
 
+// One effector (the paper: left hand), or per part: every limb segmented from its own.
 void effector_combo(AnalysisSettings& s) {
+  constexpr const char* kPerPart = "per part (4 limbs)";
   ImGui::SetNextItemWidth(120.0f);
-  if (!ImGui::BeginCombo("effector", body_part_name(static_cast<BodyPart>(s.effector)))) return;
+  const char* current = s.per_part ? kPerPart : body_part_name(static_cast<BodyPart>(s.effector));
+  if (!ImGui::BeginCombo("effector", current)) return;
   for (BodyPart part : kLimbParts) {
     const int index = static_cast<int>(part);
-    if (ImGui::Selectable(body_part_name(part), index == s.effector)) s.effector = index;
+    if (ImGui::Selectable(body_part_name(part), !s.per_part && index == s.effector)) {
+      s.effector = index;
+      s.per_part = false;
+    }
   }
+  if (ImGui::Selectable(kPerPart, s.per_part)) s.per_part = true;
   ImGui::EndCombo();
 }
 

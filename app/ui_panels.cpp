@@ -7,7 +7,12 @@
 #include <cstdio>
 #include <string_view>
 
+#include "app/figures.h"
 #include "app/graph_panel.h"
+#include "app/ui_blend.h"
+#include "app/ui_files.h"
+#include "app/ui_help.h"
+#include "app/ui_notices.h"
 #include "core/analysis.h"
 
 namespace kosei {
@@ -26,8 +31,27 @@ ImVec4 dim_text() {
   return ImGui::GetStyle().Colors[ImGuiCol_TextDisabled];
 }
 
+// Ctrl+Z undoes a blend edit, Ctrl+Shift+Z and Ctrl+Y redo; B shows or hides the blend panel,
+// F1 or ? the help window.
+void blend_shortcuts(AppState& state) {
+  const ImGuiIO& io = ImGui::GetIO();
+  constexpr int kKeyF1 = 290;  // GLFW_KEY_F1: ImGui 1.86 indexes keys by the backend's codes
+  if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z))) {
+    if (io.KeyShift)
+      redo_blend_edit(state);
+    else
+      undo_blend_edit(state);
+  }
+  if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y))) redo_blend_edit(state);
+  if (!io.KeyCtrl && ImGui::IsKeyPressed('B', false))
+    state.view.show_blend_panel = !state.view.show_blend_panel;
+  bool help = ImGui::IsKeyPressed(kKeyF1, false);
+  for (ImWchar c : io.InputQueueCharacters) help = help || c == '?';
+  if (help) state.view.show_help = !state.view.show_help;
+}
+
 // Space toggles playback, Left/Right step one frame, Home jumps to the start, Tab shows or
-// hides the scene panel, G the analysis graphs.
+// hides the scene panel, G the analysis graphs, Ctrl+O the file window.
 void handle_shortcuts(AppState& state, const PlaybackTimeline& timeline) {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantTextInput) return;
@@ -42,6 +66,8 @@ void handle_shortcuts(AppState& state, const PlaybackTimeline& timeline) {
     state.view.show_panel = !state.view.show_panel;
   // ImGui 1.86 indexes keys by the backend's codes; GLFW's letter keys are their ASCII capitals.
   if (ImGui::IsKeyPressed('G', false)) state.view.show_graphs = !state.view.show_graphs;
+  blend_shortcuts(state);
+  if (io.KeyCtrl && ImGui::IsKeyPressed('O', false)) state.view.show_files = !state.view.show_files;
   if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Home), false)) {
     playback.time = 0.0;
     playback.playing = false;
@@ -99,11 +125,24 @@ void view_section(AppState& state) {
   ImGui::Checkbox("trails", &view.show_trails);
   ImGui::Checkbox("graphs", &view.show_graphs);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the analysis graphs along the bottom (G)");
+  ImGui::SameLine(150.0f);
+  if (ImGui::Checkbox("blend", &view.show_blend)) state.requests.relayout = true;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the blend as a figure of its own");
+  ImGui::Checkbox("ghost", &view.show_ghost);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("the blend's basic motion (no style), translucent over the blend");
+  ImGui::SameLine(150.0f);
+  ImGui::Checkbox("aligned", &view.aligned);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("the performers follow the blend segment by segment (else own clocks)");
   ImGui::SetNextItemWidth(-1.0f);
   ImGui::SliderFloat("##trail", &view.trail_seconds, 0.1f, 3.0f, "trail %.1f s");
   ImGui::SetNextItemWidth(-1.0f);
   ImGui::SliderFloat("##thickness", &view.bone_thickness, 0.3f, 2.5f, "bone thickness %.2f");
   if (ImGui::Button("Frame all", ImVec2(-1.0f, 0.0f))) state.requests.frame_camera = true;
+  ImGui::Checkbox("Blend panel (B)", &view.show_blend_panel);
+  ImGui::SameLine(150.0f);
+  if (ImGui::Button("Help (F1)", ImVec2(-1.0f, 0.0f))) view.show_help = !view.show_help;
 }
 
 void scene_panel(AppState& state) {
@@ -124,6 +163,10 @@ void scene_panel(AppState& state) {
   ImGui::TextColored(dim_text(), "dance style viewer");
   ImGui::Separator();
   ImGui::TextColored(dim_text(), "PERFORMERS");
+  const char* files_label = "Files... (Ctrl+O)";
+  ImGui::SameLine(ImGui::GetContentRegionMax().x - ImGui::CalcTextSize(files_label).x -
+                  2.0f * ImGui::GetStyle().FramePadding.x);
+  if (ImGui::SmallButton(files_label)) state.view.show_files = !state.view.show_files;
   if (state.performers.empty()) ImGui::TextColored(dim_text(), "nothing loaded");
   for (size_t i = 0; i < state.performers.size(); ++i)
     performer_details(state.performers[i], static_cast<int>(i), state.requests);
@@ -172,23 +215,24 @@ void transport_buttons(AppState& state, const PlaybackTimeline& timeline) {
   playback.speed = std::clamp(playback.speed, 0.05f, 4.0f);
 }
 
-// Every performer's segment boundaries as small ticks in its colour on the time slider whose
-// frame is lo..hi (performer k in the k-th horizontal band), placed where the slider's grab
-// centre sits at that time (ImGui's slider keeps the grab 2 px plus half its width inside).
+// Every figure's segment boundaries (figures.h boundary_times) as small ticks in its colour on
+// the time slider whose frame is lo..hi (figure i in the i-th horizontal band), placed where the
+// slider's grab centre sits at that time (ImGui's slider keeps the grab 2 px plus half its width
+// inside).
 void segment_ticks(const AppState& state, ImVec2 lo, ImVec2 hi, double duration) {
-  const std::shared_ptr<const Analysis> a = state.analysis.result;
-  if (!a || duration <= 0.0 || a->fps <= 0.0) return;
+  if (!state.analysis.result || duration <= 0.0) return;
   const float inset = 2.0f + 0.5f * ImGui::GetStyle().GrabMinSize;
   const float x0 = lo.x + inset, x1 = hi.x - inset;
-  const int count = static_cast<int>(a->performers.size());
+  const std::vector<const Performer*> shown = figures(state);
+  const int count = static_cast<int>(shown.size());
   const float band = (hi.y - lo.y) / static_cast<float>(std::max(count, 1));
   ImDrawList* draw = ImGui::GetWindowDrawList();
-  for (int k = 0; k < count && k < static_cast<int>(state.performers.size()); ++k) {
-    const ImU32 colour = colour_u32(state.performers[static_cast<size_t>(k)].colour);
-    const float top = lo.y + band * static_cast<float>(k) + 0.2f * band;
-    const float bottom = lo.y + band * static_cast<float>(k + 1) - 0.2f * band;
-    for (int f : a->performers[static_cast<size_t>(k)].segment_frames) {
-      const double u = std::clamp(f / a->fps / duration, 0.0, 1.0);
+  for (int i = 0; i < count; ++i) {
+    const ImU32 colour = colour_u32(shown[static_cast<size_t>(i)]->colour);
+    const float top = lo.y + band * static_cast<float>(i) + 0.2f * band;
+    const float bottom = lo.y + band * static_cast<float>(i + 1) - 0.2f * band;
+    for (double t : boundary_times(state, *shown[static_cast<size_t>(i)])) {
+      const double u = std::clamp(t / duration, 0.0, 1.0);
       const float x = std::round(x0 + static_cast<float>(u) * (x1 - x0)) + 0.5f;
       draw->AddLine(ImVec2(x, top), ImVec2(x, bottom), colour, 1.5f);
     }
@@ -253,6 +297,16 @@ void graph_window(AppState& state) {
   draw_graph_panel(state, left, top, std::max(200.0f, display.x - left - kMargin), height);
 }
 
+// The blend panel along the right edge, from the top to above the graphs (or the transport bar).
+void blend_window(AppState& state) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float width = blend_panel_width(display.x);
+  float bottom = display.y - kTransportHeight - 2.0f * kMargin;
+  if (state.view.show_graphs) bottom -= graph_panel_height(display.y) + kMargin;
+  draw_blend_panel(state, display.x - width - kMargin, kMargin, width,
+                   std::max(120.0f, bottom - kMargin));
+}
+
 }  // namespace
 
 ScreenRegion free_view_region(const ViewOptions& view, int width, int height) {
@@ -264,6 +318,8 @@ ScreenRegion free_view_region(const ViewOptions& view, int width, int height) {
   ScreenRegion region;
   region.lo = {2.0f * left / w - 1.0f, 2.0f * bottom / h - 1.0f};
   region.hi = {1.0f, 1.0f};
+  if (view.show_blend_panel)
+    region.hi.x = std::max(region.lo.x, 1.0f - 2.0f * (blend_panel_width(w) + 2.0f * kMargin) / w);
   return region;
 }
 
@@ -274,6 +330,10 @@ void draw_ui(AppState& state, const PlaybackTimeline& timeline, const std::vecto
   if (state.view.show_panel) scene_panel(state);
   transport_bar(state, timeline);
   if (state.view.show_graphs) graph_window(state);
+  if (state.view.show_blend_panel) blend_window(state);
+  if (state.view.show_help) draw_help_window(state.view.show_help);
+  draw_file_window(state, state.files);
+  draw_notices(state);  // last: in front of the other windows
 }
 
 }  // namespace kosei

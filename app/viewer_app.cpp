@@ -6,9 +6,12 @@
 
 #include <chrono>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "app/playback.h"
 #include "app/ui.h"
+#include "app/ui_files.h"
 #include "app/viewer_frame.h"
 #include "render/image_png.h"
 #include "render/offscreen.h"
@@ -52,6 +55,14 @@ Status open_window(GlfwWindow& w, int width, int height) {
   return Ok{};
 }
 
+// GLFW's drop callback (called from glfwPollEvents): appends the dropped paths (UTF-8) to the
+// list the window's user pointer points at; the loop turns them into requests.
+void on_drop(GLFWwindow* window, int count, const char** paths) {
+  auto* dropped = static_cast<std::vector<std::string>*>(glfwGetWindowUserPointer(window));
+  if (dropped == nullptr) return;
+  for (int i = 0; i < count; ++i) dropped->emplace_back(paths[i]);
+}
+
 Status write_screenshot(const std::string& path, int width, int height) {
   const std::vector<std::uint8_t> pixels = read_pixels_rgba(0, width, height);
   return write_png(path, width, height, pixels);
@@ -60,8 +71,11 @@ Status write_screenshot(const std::string& path, int width, int height) {
 }  // namespace
 
 int run_viewer(const Options& options, AppState& state) {
+  std::vector<std::string> dropped;  // outlives the window and its drop callback
   GlfwWindow w;
   if (Status s = open_window(w, options.width, options.height); !s) return fail(s.error().what());
+  glfwSetWindowUserPointer(w.window, &dropped);
+  glfwSetDropCallback(w.window, on_drop);
   ViewerResources resources;
   if (Status s = resources.scene.init(); !s) return fail("kosei: " + s.error().what());
   UiContext ui;
@@ -72,14 +86,17 @@ int run_viewer(const Options& options, AppState& state) {
   auto last = Clock::now();
   for (int frame = 0; !glfwWindowShouldClose(w.window); ++frame) {
     glfwPollEvents();
+    // Dropped motion files are added as performers, a dropped session is loaded (ui_files.h).
+    request_dropped_files(dropped, state.requests, state.notices);
+    dropped.clear();
     const auto now = Clock::now();
     const double seconds = std::chrono::duration<double>(now - last).count();
     last = now;
     // With --frames (tests, scripted screenshots) playback steps one timeline frame per rendered
     // frame, as headless does, so that frame N shows the same pose on any machine.
-    const PlaybackTimeline timeline = make_timeline(state.performers);
-    const double step = options.frames > 0 ? (frame > 0 ? timeline.frame_time : 0.0)
-                                           : std::min(seconds, 0.1);
+    const PlaybackTimeline timeline = make_timeline(state);
+    const double step =
+        options.frames > 0 ? (frame > 0 ? timeline.frame_time : 0.0) : std::min(seconds, 0.1);
     advance_playback(state.playback, timeline, step);
 
     int width = 0, height = 0;

@@ -1,5 +1,7 @@
 // The interactive viewer: a GLFW window with a GL 3.3 core context, Dear ImGui on its GLFW and
-// OpenGL3 backends, and the render loop with real-time playback.
+// OpenGL3 backends, and the render loop with real-time playback. Files dropped on the window
+// become requests (request_dropped_files in ui_files.h): motion files (.bvh .gltf .glb) are added
+// as performers, a session (.json) is loaded, anything else is reported in a notice.
 #pragma once
 
 #include "app/app_state.h"

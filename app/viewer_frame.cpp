@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "app/app_commands.h"
+#include "app/figures.h"
 #include "app/performers.h"
 #include "app/playback.h"
 #include "app/scene_layout.h"
@@ -10,6 +12,7 @@
 namespace kosei {
 
 void apply_requests(AppState& state, int width, int height) {
+  sync_blend_figures(state);
   Requests& r = state.requests;
   if (r.remirror) {
     for (Performer& p : state.performers) apply_mirroring(p);
@@ -20,18 +23,19 @@ void apply_requests(AppState& state, int width, int height) {
     const float aspect = static_cast<float>(width) / static_cast<float>(std::max(height, 1));
     frame_all(state, aspect, free_view_region(state.view, width, height));
   }
-  r = Requests{false, false, false};
+  r.frame_camera = r.relayout = r.remirror = false;
 }
 
 void render_viewer_frame(AppState& state, ViewerResources& resources, int width, int height,
                          const ViewInput& input) {
+  carry_out_file_requests(state);
+  resources.analysis.update(state);  // may adopt a finished analysis into state.blend
   apply_requests(state, width, height);
   follow_performers(state);
   apply_view_input(state.camera, input, static_cast<float>(height));
   const CameraView view = camera_view(state.camera, width, height);
-  const PlaybackTimeline timeline = make_timeline(state.performers);
+  const PlaybackTimeline timeline = make_timeline(state);
   build_scene_frame(state, resources.scratch, resources.frame);
-  resources.analysis.update(state);
   draw_ui(state, timeline, resources.frame.labels, view);
   glViewport(0, 0, width, height);
   resources.scene.draw(resources.frame, state, view);

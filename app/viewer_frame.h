@@ -21,13 +21,15 @@ struct ViewerResources {
   AnalysisRunner analysis;
 };
 
-// Applies pending Requests: re-mirrors, re-lays out and frames the camera as asked (for a
-// viewport of `width` x `height` pixels), then clears them.
+// Brings the blend figures up to date (figures.h), then applies pending Requests' flags:
+// re-mirrors, re-lays out and frames the camera as asked (for a viewport of `width` x `height`
+// pixels), then clears them.
 void apply_requests(AppState& state, int width, int height);
 
 // Draws one frame into the bound framebuffer of `width` x `height` pixels and lays out the UI
-// (between UiContext begin and end). `input` moves the camera first; the analysis runner is
-// updated (started on changed inputs, finished results published) before the UI.
+// (between UiContext begin and end). First the file requests are carried out (app_commands.h)
+// and the analysis runner is updated (started on changed inputs, finished results published and
+// adopted into the blend), then `input` moves the camera, then the UI.
 void render_viewer_frame(AppState& state, ViewerResources& resources, int width, int height,
                          const ViewInput& input);
 

@@ -14,7 +14,8 @@ constexpr const char* kUsage =
     "  convert IN OUT         convert a motion file (format from the extension)\n"
     "  demo -o DIR            write the built-in demo pair as two BVH files\n"
     "  analyze A B [C ...]    segment performances into basic motions and styles (JSON)\n"
-    "  blend A B [C ...] -o F blend performances by stop time, stop pose and style\n";
+    "  blend A B [C ...] -o F blend performances by stop time, stop pose and style\n"
+    "  figure A B [C ...] -o F the analysis graphs as an SVG figure\n";
 
 }  // namespace
 
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   if (command == "demo") return kosei::cli::run_demo(args);
   if (command == "analyze") return kosei::cli::run_analyze(args);
   if (command == "blend") return kosei::cli::run_blend(args);
+  if (command == "figure") return kosei::cli::run_figure(args);
   if (command == "--help" || command == "-h" || command == "help") {
     std::cout << kUsage;
     return 0;

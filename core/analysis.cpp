@@ -18,12 +18,14 @@ using Clock = std::chrono::steady_clock;
 // Records the time of consecutive stages.
 class StageClock {
  public:
-  explicit StageClock(std::vector<StageTiming>& out)
-      : out_(out), start_(Clock::now()), last_(start_) {}
-  void lap(const std::string& stage) {
+  StageClock(std::vector<StageTiming>& out, const AnalysisProgress& progress)
+      : out_(out), progress_(progress), start_(Clock::now()), last_(start_) {}
+  // Ends `stage`; `done` is the fraction of the whole analysis finished with it (for progress).
+  void lap(const std::string& stage, double done) {
     const auto now = Clock::now();
     out_.push_back({stage, std::chrono::duration<double, std::milli>(now - last_).count()});
     last_ = now;
+    if (progress_) progress_(done);
   }
   void total() {
     out_.push_back(
@@ -32,6 +34,7 @@ class StageClock {
 
  private:
   std::vector<StageTiming>& out_;
+  const AnalysisProgress& progress_;
   Clock::time_point start_, last_;
 };
 
@@ -239,13 +242,13 @@ Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions&
   if (Status s = validate_options(k_count, o); !s) return s.error();
   Analysis a;
   a.reference = o.reference;
-  StageClock clock(a.timings);
+  StageClock clock(a.timings, o.progress);
 
   auto prepared = prepare(inputs, o);
   if (!prepared) return prepared.error();
   a.performers = std::move(prepared.value());
   a.fps = a.performers[o.reference].motion.fps();
-  clock.lap("prepare");
+  clock.lap("prepare", 0.15);
 
   const std::vector<BodyPart> effectors = alignment_effectors(o);
   for (PerformerAnalysis& p : a.performers) {
@@ -253,7 +256,7 @@ Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions&
       return Error{p.name, 0, s.error().what()};
     p.velocities = effector_velocities(p.motion, p.map, effectors, o.velocity);
   }
-  clock.lap("velocities");
+  clock.lap("velocities", 0.2);
 
   a.alignments.resize(k_count);
   std::vector<std::vector<DtwStep>> paths(k_count);
@@ -271,7 +274,7 @@ Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions&
     paths[k] = r->path;
     a.alignments[k] = std::move(r.value());
   }
-  clock.lap("dtw");
+  clock.lap("dtw", 0.7);
 
   a.timeline = merge_paths(paths, o.reference, a.performers[o.reference].motion.frame_count);
   std::vector<int> frame_counts;
@@ -297,17 +300,17 @@ Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions&
       a.limbs.push_back(std::move(limb.value()));
     }
   }
-  clock.lap("segmentation");
+  clock.lap("segmentation", 0.85);
 
   a.baseline = segment_by_speed_minima(a.performers[o.reference].velocities.speed, o.baseline);
-  clock.lap("baseline");
+  clock.lap("baseline", 0.87);
 
   for (PerformerAnalysis& p : a.performers) {
     if (Status s = decompose_performer(p); !s) return s.error();
     a.max_reconstruction_error_rad =
         std::max(a.max_reconstruction_error_rad, p.max_reconstruction_error_rad);
   }
-  clock.lap("decomposition");
+  clock.lap("decomposition", 1.0);
   clock.total();
   return a;
 }

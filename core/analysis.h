@@ -17,6 +17,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,6 +50,10 @@ inline MixtureOptions default_analysis_mixture() {
   return m;
 }
 
+// Called by analyze() after each stage with the fraction of the work done (0..1, increasing;
+// 1 when finished), on analyze()'s thread. For progress bars; it must not throw.
+using AnalysisProgress = std::function<void(double done)>;
+
 struct AnalysisOptions {
   int reference = 0;          // index of the reference performer
   std::vector<int> mirrored;  // performers mirrored left/right before anything else
@@ -69,6 +74,7 @@ struct AnalysisOptions {
   MixtureSegmentOptions segmentation;
   SpeedMinimaOptions baseline;
   double placement_window_s = 0.5;  // start placement window for floor alignment
+  AnalysisProgress progress;        // optional; not part of the analysis's result
 };
 
 // One performer after analysis.

@@ -109,6 +109,40 @@ void append_body_shadow(std::vector<MeshInstance>& out, const SkeletonPose& pose
                  {0, 0, 0, 0.55f * strength * fade}});
 }
 
+constexpr float kJointTint = 0.12f;             // joints a touch lighter than the bones
+constexpr float kGhostRimBoost = 2.5f;          // a ghost's rim light, relative to the lighting's
+constexpr float kGhostSilhouetteAlpha = 0.75f;  // how far a ghost's silhouette goes to opaque
+constexpr float kGhostLighten = 0.3f;           // a ghost's colour, mixed this far towards white
+
+bool is_opaque(const SkeletonPose& pose) {
+  return pose.opacity >= 1.0f;
+}
+
+bool is_ghost(const SkeletonPose& pose) {
+  return pose.opacity > 0.0f && pose.opacity < 1.0f;
+}
+
+// The contact shadow strength of `pose`: proportional to its opacity.
+float shadow_strength_of(const SkeletonPose& pose, float strength) {
+  return is_opaque(pose) ? strength : strength * std::max(pose.opacity, 0.0f);
+}
+
+// Appends the bone and joint instances of `pose` in `colour` (sRGB + alpha).
+void append_instances(const SkeletonPose& pose, const glm::vec4& colour,
+                      std::vector<MeshInstance>& bones, std::vector<MeshInstance>& spheres) {
+  for (const BoneSegment& bone : pose.bones) bones.push_back(bone_instance(bone, colour));
+  for (const glm::vec4& joint : pose.joints) spheres.push_back(sphere_instance(joint, colour));
+}
+
+// The squared distance from `eye` to the mean of the pose's joints (0 without joints).
+float distance2_from(const glm::vec3& eye, const SkeletonPose& pose) {
+  if (pose.joints.empty()) return 0.0f;
+  glm::vec3 centre(0.0f);
+  for (const glm::vec4& j : pose.joints) centre += glm::vec3(j);
+  const glm::vec3 d = centre / static_cast<float>(pose.joints.size()) - eye;
+  return glm::dot(d, d);
+}
+
 }  // namespace
 
 namespace {
@@ -175,6 +209,7 @@ SkeletonPose make_skeleton_pose(const Skeleton& skeleton, std::span<const Transf
                                 const glm::mat4& placement, const SkeletonStyle& style) {
   SkeletonPose pose;
   pose.colour = style.colour;
+  pose.opacity = style.opacity;
   const PlacedSkeleton placed = place_skeleton(skeleton, world, placement);
   std::vector<float> joint_radius(placed.joints.size(), 0.0f);
   add_bones(skeleton, placed, style, pose, joint_radius);
@@ -204,9 +239,11 @@ void SkeletonRenderer::draw_shadows(std::span<const SkeletonPose> poses, const C
                                     float strength) {
   shadows_.clear();
   for (const SkeletonPose& pose : poses) {
-    append_body_shadow(shadows_, pose, strength);
+    const float pose_strength = shadow_strength_of(pose, strength);
+    if (pose_strength <= 0.0f) continue;
+    append_body_shadow(shadows_, pose, pose_strength);
     for (const BoneSegment& bone : pose.bones)
-      append_shadow(shadows_, bone.from, bone.to, bone.radius, strength);
+      append_shadow(shadows_, bone.from, bone.to, bone.radius, pose_strength);
   }
   if (shadows_.empty()) return;
   // Pass 1: the darkest shadow per pixel goes into destination alpha (MAX, so overlapping
@@ -234,6 +271,47 @@ void SkeletonRenderer::draw_shadows(std::span<const SkeletonPose> poses, const C
   glDisable(GL_BLEND);
 }
 
+void SkeletonRenderer::draw_solids() {
+  bone_mesh_.draw(bones_);
+  solid_.set("u_tint", kJointTint);
+  sphere_mesh_.draw(spheres_);
+  solid_.set("u_tint", 0.0f);
+}
+
+void SkeletonRenderer::draw_ghosts(std::span<const SkeletonPose> poses, const CameraView& view,
+                                   const SkeletonLighting& lighting) {
+  ghost_order_.clear();
+  for (size_t i = 0; i < poses.size(); ++i)
+    if (is_ghost(poses[i])) ghost_order_.push_back(i);
+  if (ghost_order_.empty()) return;
+  std::stable_sort(ghost_order_.begin(), ghost_order_.end(), [&](size_t a, size_t b) {
+    return distance2_from(view.eye, poses[a]) > distance2_from(view.eye, poses[b]);
+  });
+  solid_.set("u_rim_strength", lighting.rim_strength * kGhostRimBoost);
+  solid_.set("u_silhouette_alpha", kGhostSilhouetteAlpha);
+  glEnable(GL_BLEND);
+  // Premultiplied colour over the destination; destination alpha stays 1 (after the shadows).
+  glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  for (size_t i : ghost_order_) {
+    bones_.clear();
+    spheres_.clear();
+    const glm::vec3 lighter = glm::mix(poses[i].colour, glm::vec3(1.0f), kGhostLighten);
+    append_instances(poses[i], glm::vec4(lighter, poses[i].opacity), bones_, spheres_);
+    // Pre-pass: the ghost's front-most depth. Then only fragments on that surface (LEQUAL on
+    // identical geometry) are blended, once per pixel.
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glDepthMask(GL_TRUE);
+    draw_solids();
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_FALSE);
+    draw_solids();
+  }
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  solid_.set("u_rim_strength", lighting.rim_strength);
+  solid_.set("u_silhouette_alpha", 0.0f);
+}
+
 void SkeletonRenderer::draw(std::span<const SkeletonPose> poses, const CameraView& view,
                             const SkeletonLighting& lighting) {
   glEnable(GL_DEPTH_TEST);
@@ -242,11 +320,8 @@ void SkeletonRenderer::draw(std::span<const SkeletonPose> poses, const CameraVie
 
   bones_.clear();
   spheres_.clear();
-  for (const SkeletonPose& pose : poses) {
-    const glm::vec4 colour(pose.colour, 1.0f);
-    for (const BoneSegment& bone : pose.bones) bones_.push_back(bone_instance(bone, colour));
-    for (const glm::vec4& joint : pose.joints) spheres_.push_back(sphere_instance(joint, colour));
-  }
+  for (const SkeletonPose& pose : poses)
+    if (is_opaque(pose)) append_instances(pose, glm::vec4(pose.colour, 1.0f), bones_, spheres_);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   solid_.use();
@@ -254,11 +329,9 @@ void SkeletonRenderer::draw(std::span<const SkeletonPose> poses, const CameraVie
   solid_.set("u_eye", view.eye);
   solid_.set("u_key_direction", glm::normalize(lighting.key_direction));
   solid_.set("u_rim_strength", lighting.rim_strength);
-  bone_mesh_.draw(bones_);
-  // Joints a touch lighter than the bones, so the articulation reads at a glance.
-  solid_.set("u_tint", 0.12f);
-  sphere_mesh_.draw(spheres_);
-  solid_.set("u_tint", 0.0f);
+  solid_.set("u_silhouette_alpha", 0.0f);
+  draw_solids();
+  draw_ghosts(poses, view, lighting);
   glDisable(GL_CULL_FACE);
 }
 

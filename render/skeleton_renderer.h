@@ -1,6 +1,7 @@
 // Draws posed skeletons as lit solid bones: a tapered bone between each parent and child joint
 // (and from a joint to its End Site), a sphere at every joint, and a soft contact shadow on the
-// floor (y = 0). Each skeleton has its own colour. Inputs are display-space positions (metres,
+// floor (y = 0). Each skeleton has its own colour and opacity; translucent skeletons are "ghosts"
+// (e.g. a blend's basic motion drawn over the blend). Inputs are display-space positions (metres,
 // Y up) built from core's forward kinematics.
 #pragma once
 
@@ -28,11 +29,13 @@ struct SkeletonPose {
   std::vector<BoneSegment> bones;
   std::vector<glm::vec4> joints;       // xyz centre, w sphere radius
   glm::vec3 colour{0.9f, 0.6f, 0.3f};  // sRGB
+  float opacity = 1.0f;                // 1: solid; (0, 1): a translucent ghost; <= 0: not drawn
 };
 
 // How one skeleton is drawn.
 struct SkeletonStyle {
   glm::vec3 colour{0.9f, 0.6f, 0.3f};  // sRGB
+  float opacity = 1.0f;                // copied into the pose, see SkeletonPose::opacity
   float thickness = 0.035f;            // radius of the thickest bones, display units
   int head_joint = -1;                 // drawn as a head-sized sphere instead of a bone (-1: none)
 };
@@ -59,12 +62,23 @@ class SkeletonRenderer {
  public:
   // Compiles the shaders and uploads the meshes. Errors carry the shader info log.
   Status init();
-  // Draws every pose with depth testing into the bound framebuffer.
+  // Draws every pose with depth testing into the bound framebuffer. Opaque poses (opacity >= 1)
+  // come first. Translucent poses follow, farthest first, each as one clean layer: a depth-only
+  // pre-pass of the pose, then its colour alpha-blended (colour * opacity over what is behind)
+  // where it is the front-most surface, so its own bones never show through each other while
+  // the opaque figures behind or inside it stay visible. Ghosts are tinted 30% towards white and
+  // get a stronger, glowing rim light and more opaque silhouettes (a fresnel term). A pose's
+  // contact shadow is scaled by its opacity; poses with opacity <= 0 are not drawn at all.
+  // Afterwards the depth buffer holds the front surface of the ghosts too, so lines drawn later
+  // are hidden behind a ghost as behind a solid figure.
   void draw(std::span<const SkeletonPose> poses, const CameraView& view,
             const SkeletonLighting& lighting = {});
 
  private:
   void draw_shadows(std::span<const SkeletonPose> poses, const CameraView& view, float strength);
+  void draw_ghosts(std::span<const SkeletonPose> poses, const CameraView& view,
+                   const SkeletonLighting& lighting);
+  void draw_solids();  // bones_ and spheres_ with solid_, which must be in use
 
   ShaderProgram solid_;
   ShaderProgram shadow_;
@@ -72,6 +86,7 @@ class SkeletonRenderer {
   InstancedMesh sphere_mesh_;
   InstancedMesh disc_mesh_;
   std::vector<MeshInstance> bones_, spheres_, shadows_;  // scratch, reused every frame
+  std::vector<size_t> ghost_order_;                      // scratch: translucent poses, far first
 };
 
 }  // namespace kosei

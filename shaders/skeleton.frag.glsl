@@ -2,6 +2,9 @@
 // Soft studio lighting for the bones: a wrapped Lambert key light, a cool fill from the camera,
 // a sky/ground hemisphere ambient, a faint specular and a rim light that separates the figure
 // from the dark background. Colours are sRGB in and out; lighting happens in linear space.
+// The colour's alpha is the skeleton's opacity. Ghosts (u_silhouette_alpha > 0) output
+// premultiplied colour; their surfaces seen edge-on get more opaque and their rim light is added
+// undimmed by the opacity, so a translucent figure keeps a readable, faintly glowing outline.
 in vec3 v_world;
 in vec3 v_normal;
 in vec4 v_colour;
@@ -10,6 +13,7 @@ uniform vec3 u_eye;
 uniform vec3 u_key_direction;
 uniform float u_rim_strength;
 uniform float u_tint;
+uniform float u_silhouette_alpha;  // 0: alpha is the colour's; 1: fully opaque at the silhouette
 
 out vec4 frag_colour;
 
@@ -38,5 +42,11 @@ void main() {
   vec3 lit = albedo * (ambient * occlusion + vec3(1.0, 0.96, 0.9) * key * 0.95 +
                        vec3(0.55, 0.62, 0.75) * fill * 0.22) +
              vec3(specular) + vec3(0.65, 0.75, 1.0) * rim;
-  frag_colour = vec4(to_srgb(lit), 1.0);
+  if (u_silhouette_alpha <= 0.0) {
+    frag_colour = vec4(to_srgb(lit), v_colour.a);
+    return;
+  }
+  // Ghost: premultiplied colour, with the rim added at full strength so the outline glows.
+  float alpha = mix(v_colour.a, 1.0, u_silhouette_alpha * pow(1.0 - max(dot(n, v), 0.0), 1.5));
+  frag_colour = vec4(to_srgb(lit) * alpha + vec3(0.65, 0.75, 1.0) * rim * 0.5, alpha);
 }

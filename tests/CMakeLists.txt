@@ -14,5 +14,14 @@ add_dependencies(kosei_tests kosei-cli)
 gtest_discover_tests(kosei_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 if(KOSEI_BUILD_VIEWER)
+  # The editor's logic without a window (blend editing, scripts, files): tests/app/*_test.cpp.
+  file(GLOB KOSEI_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
+  add_executable(kosei_app_tests ${KOSEI_APP_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/test_data.cpp)
+  target_link_libraries(kosei_app_tests PRIVATE kosei_app GTest::gtest GTest::gtest_main)
+  target_compile_definitions(kosei_app_tests PRIVATE
+    KOSEI_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+    KOSEI_CLI_PATH="$<TARGET_FILE:kosei-cli>")
+  kosei_warnings(kosei_app_tests)
+  gtest_discover_tests(kosei_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
   add_subdirectory(viewer)
 endif()

@@ -31,6 +31,21 @@ foreach(case missing malformed option)
                        ENVIRONMENT "${KOSEI_GL_TEST_ENV}")
 endforeach()
 
+add_test(NAME viewer_script_blend_edit
+         COMMAND ${CMAKE_COMMAND} -DKOSEI=$<TARGET_FILE:kosei> -DPNG_CHECK=$<TARGET_FILE:png_check>
+                 -DOUT_DIR=${KOSEI_VIEWER_TEST_DIR}/script
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/script_test.cmake)
+set_tests_properties(viewer_script_blend_edit PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "${KOSEI_GL_TEST_ENV}")
+
+foreach(case parse runtime)
+  add_test(NAME viewer_bad_script_${case}
+           COMMAND ${CMAKE_COMMAND} -DKOSEI=$<TARGET_FILE:kosei> -DOUT_DIR=${KOSEI_VIEWER_TEST_DIR}/bad
+                   -DCASE=${case} -P ${CMAKE_CURRENT_SOURCE_DIR}/bad_script_test.cmake)
+  set_tests_properties(viewer_bad_script_${case} PROPERTIES TIMEOUT 120
+                       ENVIRONMENT "${KOSEI_GL_TEST_ENV}")
+endforeach()
+
 # The windowed path (GLFW backend, default framebuffer) where an X server can be started.
 find_program(KOSEI_XVFB_RUN xvfb-run)
 if(KOSEI_XVFB_RUN)

@@ -2,6 +2,7 @@
 //
 //   png_check IMAGE.png [--size WxH] [--min-colours N] [--region X,Y,W,H]
 //                       [--colour RRGGBB:MIN_PIXELS]... [--differs OTHER.png:MIN_PIXELS]
+//                       [--unchanged RRGGBB:OTHER.png:MAX_PIXELS]...
 //
 // --size        the image must be exactly W x H pixels
 // --min-colours the whole image must contain at least N distinct RGB colours (not blank)
@@ -11,6 +12,9 @@
 //               RRGGBB (shading changes brightness, not hue) and are not dark
 // --differs     at least MIN_PIXELS pixels in the region differ from OTHER.png by more than
 //               24/255 in some channel (the scene changed between the two screenshots)
+// --unchanged   at most MAX_PIXELS of the region's pixels that have the colour RRGGBB (as for
+//               --colour) in this image or in OTHER.png differ between the two (as for
+//               --differs): what is drawn in that colour did not move
 // Prints one line per check; exits 0 when all pass, 1 when one fails, 2 on usage errors.
 #include <stb/stb_image.h>
 
@@ -87,20 +91,25 @@ bool check_colours(const Image& image, long minimum) {
 
 // Pixels whose chromaticity (r, g, b) / (r + g + b) is within 0.035 of the target's and whose
 // brightness is at least a third of the target's.
-bool check_colour(const Image& image, const Region& r, unsigned rgb, long minimum) {
+bool has_colour(const unsigned char* p, unsigned rgb) {
   const double tr = (rgb >> 16) & 255, tg = (rgb >> 8) & 255, tb = rgb & 255;
   const double tsum = tr + tg + tb;
+  const double sum = p[0] + p[1] + p[2];
+  if (sum < tsum / 3.0) return false;
+  const double dr = p[0] / sum - tr / tsum, dg = p[1] / sum - tg / tsum, db = p[2] / sum - tb / tsum;
+  return dr * dr + dg * dg + db * db < 0.035 * 0.035;
+}
+
+bool pixels_differ(const unsigned char* a, const unsigned char* b) {
+  for (int c = 0; c < 3; ++c)
+    if (std::abs(a[c] - b[c]) > 24) return true;
+  return false;
+}
+
+bool check_colour(const Image& image, const Region& r, unsigned rgb, long minimum) {
   long count = 0;
-  for (int y = r.y; y < r.y + r.h; ++y) {
-    for (int x = r.x; x < r.x + r.w; ++x) {
-      const unsigned char* p = image.at(x, y);
-      const double sum = p[0] + p[1] + p[2];
-      if (sum < tsum / 3.0) continue;
-      const double dr = p[0] / sum - tr / tsum, dg = p[1] / sum - tg / tsum,
-                   db = p[2] / sum - tb / tsum;
-      if (dr * dr + dg * dg + db * db < 0.035 * 0.035) ++count;
-    }
-  }
+  for (int y = r.y; y < r.y + r.h; ++y)
+    for (int x = r.x; x < r.x + r.w; ++x) count += has_colour(image.at(x, y), rgb) ? 1 : 0;
   char name[16];
   std::snprintf(name, sizeof name, "%06x", rgb);
   const std::string what = std::to_string(count) + " pixels of colour " + name;
@@ -115,27 +124,42 @@ bool check_differs(const Image& image, const Region& r, const std::string& other
   if (other.width != image.width || other.height != image.height)
     return fail(other_path + " has a different size");
   long count = 0;
+  for (int y = r.y; y < r.y + r.h; ++y)
+    for (int x = r.x; x < r.x + r.w; ++x) count += pixels_differ(image.at(x, y), other.at(x, y));
+  const std::string what = std::to_string(count) + " pixels differ from " + other_path;
+  if (count < minimum) return fail(what + ", expected at least " + std::to_string(minimum));
+  return pass(what);
+}
+
+bool check_unchanged(const Image& image, const Region& r, unsigned rgb,
+                     const std::string& other_path, long maximum) {
+  Image other;
+  if (!load(other_path, other)) return fail("cannot compare with " + other_path);
+  if (other.width != image.width || other.height != image.height)
+    return fail(other_path + " has a different size");
+  long coloured = 0, changed = 0;
   for (int y = r.y; y < r.y + r.h; ++y) {
     for (int x = r.x; x < r.x + r.w; ++x) {
       const unsigned char* a = image.at(x, y);
       const unsigned char* b = other.at(x, y);
-      for (int c = 0; c < 3; ++c) {
-        if (std::abs(a[c] - b[c]) > 24) {
-          ++count;
-          break;
-        }
-      }
+      if (!has_colour(a, rgb) && !has_colour(b, rgb)) continue;
+      ++coloured;
+      if (pixels_differ(a, b)) ++changed;
     }
   }
-  const std::string what = std::to_string(count) + " pixels differ from " + other_path;
-  if (count < minimum) return fail(what + ", expected at least " + std::to_string(minimum));
+  char name[16];
+  std::snprintf(name, sizeof name, "%06x", rgb);
+  const std::string what = std::to_string(changed) + " of " + std::to_string(coloured) +
+                           " pixels of colour " + name + " differ from " + other_path;
+  if (changed > maximum) return fail(what + ", expected at most " + std::to_string(maximum));
   return pass(what);
 }
 
 int usage(const char* problem) {
   std::fprintf(stderr,
                "png_check: %s\nusage: png_check IMAGE.png [--size WxH] [--min-colours N] "
-               "[--region X,Y,W,H] [--colour RRGGBB:MIN]... [--differs OTHER.png:MIN]\n",
+               "[--region X,Y,W,H] [--colour RRGGBB:MIN]... [--differs OTHER.png:MIN] "
+               "[--unchanged RRGGBB:OTHER.png:MAX]...\n",
                problem);
   return 2;
 }
@@ -184,6 +208,13 @@ int main(int argc, char** argv) {
       long minimum = 0;
       if (!split_colon(value, other, minimum)) return usage("bad --differs");
       ok = check_differs(image, clamp_region(region, image), other, minimum) && ok;
+    } else if (option == "--unchanged") {
+      std::string rest;
+      long maximum = 0;
+      if (value.size() < 8 || value[6] != ':' || !split_colon(value.substr(7), rest, maximum))
+        return usage("bad --unchanged");
+      const auto rgb = static_cast<unsigned>(std::strtoul(value.substr(0, 6).c_str(), nullptr, 16));
+      ok = check_unchanged(image, clamp_region(region, image), rgb, rest, maximum) && ok;
     } else {
       return usage(("unknown option " + option).c_str());
     }

@@ -6,6 +6,7 @@
 
 #include "app/analysis_runner.h"
 #include "app/performers.h"
+#include "app/ui_files.h"
 #include "core/figure_svg.h"
 #include "core/file_io.h"
 #include "core/motion_io.h"
@@ -38,6 +39,9 @@ void load_files(AppState& state, const std::vector<std::string>& files,
   const size_t errors_before = state.errors.size();
   load_file_performers(state, files, mirror);
   for (Performer& p : state.performers) apply_mirroring(p);
+  for (const Performer& p : state.performers)
+    if (std::find(files.begin(), files.end(), p.source) != files.end())
+      note_opened(state.files, p.source);
   for (size_t i = errors_before; i < state.errors.size(); ++i) notify(state, state.errors[i], true);
   reset_derived(state);
 }
@@ -79,6 +83,7 @@ void load_session_file(AppState& state, const std::string& path) {
     return notify(state, path + ": not every input could be loaded", true);
   state.analysis.settings = settings_of(session->options, state);
   state.blend_view.pending = session->ratios;
+  note_opened(state.files, path);
   notify(state, "loaded session " + path, false);
 }
 

@@ -25,6 +25,7 @@ void sync_blend_figures(AppState& state) {
     state.blend_figure = make_performer("blend", "blend", state.blend.motion(), kBlendColour);
     state.ghost_figure = make_performer("basic motion", "blend", state.blend.ghost(), kGhostColour);
     state.requests.relayout = true;
+    state.requests.frame_camera = true;  // a new lane: show every figure
     return;
   }
   state.blend_figure.motion = state.blend.motion();

@@ -253,7 +253,7 @@ void draw_graph_panel(AppState& state, float x, float y, float width, float heig
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
                                  ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse;
-  if (!ImGui::Begin("Analysis", nullptr, flags)) {
+  if (!ImGui::Begin(kGraphWindowTitle, nullptr, flags)) {
     ImGui::End();
     return;
   }

@@ -18,6 +18,9 @@
 
 namespace kosei {
 
+// The ImGui title of the analysis window (captures crop it out of a frame for "save graphs").
+inline constexpr const char* kGraphWindowTitle = "Analysis";
+
 // Height in pixels of the analysis window for a display `display_height` pixels high.
 float graph_panel_height(float display_height);
 

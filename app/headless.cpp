@@ -3,16 +3,15 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
-#include <string_view>
 #include <thread>
 
 #include "app/app_commands.h"
+#include "app/captures.h"
 #include "app/egl_context.h"
 #include "app/playback.h"
 #include "app/script_runner.h"
 #include "app/time_stats.h"
 #include "app/ui.h"
-#include "app/ui_window_rect.h"
 #include "app/viewer_frame.h"
 #include "core/analysis.h"
 #include "render/image_png.h"
@@ -23,16 +22,10 @@ namespace kosei {
 namespace {
 
 constexpr int kSamples = 4;  // MSAA; clamped to what the driver offers
-// The title of the analysis graphs' window (graph_panel.cpp), cropped for save_graphs FILE.png.
-constexpr const char* kGraphWindow = "Analysis";
 
 int fail(const std::string& message) {
   std::cerr << message << "\n";
   return 1;
-}
-
-bool ends_with(std::string_view text, std::string_view suffix) {
-  return text.size() >= suffix.size() && text.substr(text.size() - suffix.size()) == suffix;
 }
 
 // One line about the analysis shown in the screenshot (its error on stderr).
@@ -44,18 +37,6 @@ void report_analysis(const AnalysisView& analysis) {
   if (!analysis.result) return;
   std::printf("kosei: analysis in %.2f s: %d segments\n", analysis.status.elapsed_s,
               analysis.result->body.boundaries.segment_count());
-}
-
-// The rows and columns of `rect` out of a `width`-pixel-wide RGBA image.
-std::vector<std::uint8_t> crop(const std::vector<std::uint8_t>& rgba, int width,
-                               const PixelRect& rect) {
-  std::vector<std::uint8_t> out;
-  out.reserve(static_cast<size_t>(rect.width) * static_cast<size_t>(rect.height) * 4);
-  for (int y = rect.y; y < rect.y + rect.height; ++y) {
-    const auto row = rgba.begin() + (static_cast<std::ptrdiff_t>(y) * width + rect.x) * 4;
-    out.insert(out.end(), row, row + static_cast<std::ptrdiff_t>(rect.width) * 4);
-  }
-  return out;
 }
 
 // The headless render loop: one frame at a time into the offscreen target, with the captures
@@ -79,7 +60,7 @@ class HeadlessHost final : public ScriptHost {
     using Clock = std::chrono::steady_clock;
     const PlaybackTimeline timeline = make_timeline(state);
     if (advance) advance_playback(state.playback, timeline, timeline.frame_time);
-    carry_out_file_requests(state);
+    carry_out_file_requests(state);  // before the clock starts: file input/output is no frame time
     const auto start = Clock::now();
     target_.bind();
     ui_.begin_headless_frame(target_.width(), target_.height(),
@@ -91,40 +72,15 @@ class HeadlessHost final : public ScriptHost {
     FrameStats& stats = state.stats;
     stats.frame_ms = stats.rendered == 0 ? ms : 0.9 * stats.frame_ms + 0.1 * ms;
     ++stats.rendered;
-    take_captures(state);
+    take_requested_captures(state);
     return ms;
   }
 
  private:
   // requests.screenshot (the whole frame) and a .png requests.save_graphs (the graph window).
-  void take_captures(AppState& state) {
-    Requests& r = state.requests;
-    const bool graphs = ends_with(r.save_graphs, ".png");
-    if (r.screenshot.empty() && !graphs) return;
-    const std::vector<std::uint8_t> pixels = target_.read_rgba();
-    if (!r.screenshot.empty())
-      write(state, r.screenshot, target_.width(), target_.height(), pixels);
-    if (graphs) save_graphs(state, r.save_graphs, pixels);
-    r.screenshot.clear();
-    if (graphs) r.save_graphs.clear();
-  }
-
-  void save_graphs(AppState& state, const std::string& path,
-                   const std::vector<std::uint8_t>& pixels) {
-    PixelRect rect;
-    if (!ui_window_rect(kGraphWindow, target_.width(), target_.height(), rect)) {
-      notify(state, path + ": the analysis graphs are not shown (graphs off)", true);
-      return;
-    }
-    write(state, path, rect.width, rect.height, crop(pixels, target_.width(), rect));
-  }
-
-  static void write(AppState& state, const std::string& path, int width, int height,
-                    const std::vector<std::uint8_t>& rgba) {
-    if (Status s = write_png(path, width, height, rgba); !s)
-      notify(state, s.error().what(), true);
-    else
-      notify(state, "wrote " + path, false);
+  void take_requested_captures(AppState& state) {
+    if (!capture_requested(state)) return;
+    take_captures(state, target_.width(), target_.height(), target_.read_rgba());
   }
 
   ViewerResources& resources_;

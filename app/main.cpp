@@ -7,6 +7,7 @@
 #include "app/headless.h"
 #include "app/options.h"
 #include "app/performers.h"
+#include "app/ui_files.h"
 #include "app/viewer_app.h"
 
 int main(int argc, char** argv) {
@@ -22,6 +23,11 @@ int main(int argc, char** argv) {
   }
   kosei::AppState state;
   kosei::load_scene(state, *options);
+  // Files opened from the command line join the recent list (not in headless runs: those are
+  // tests and scripts, not the user's history).
+  if (!options->headless)
+    for (const kosei::Performer& p : state.performers)
+      if (p.source != "built-in demo") kosei::note_opened(state.files, p.source);
   return options->headless ? kosei::run_headless(*options, state)
                            : kosei::run_viewer(*options, state);
 }

@@ -15,6 +15,7 @@ constexpr float kThicknessPerHeight = 0.022f;
 constexpr float kLabelClearance = 0.16f;  // metres above the top of the head
 constexpr int kMaxTrailPoints = 64;
 constexpr float kGhostOpacity = 0.35f;
+constexpr float kLabelStack = 0.22f;  // metres between stacked labels of overlaid figures
 
 void append_trails(const Performer& p, int frame, const ViewOptions& view,
                    std::vector<Transform>& scratch, std::vector<Polyline>& out) {
@@ -51,7 +52,8 @@ SkeletonStyle figure_style(const Performer& p, const ViewOptions& view) {
   return style;
 }
 
-void add_label(const SkeletonPose& pose, const Performer& p, std::vector<Label>& out) {
+// The label above the pose's top; `lift` metres higher (overlaid figures stack their labels).
+void add_label(const SkeletonPose& pose, const Performer& p, float lift, std::vector<Label>& out) {
   if (pose.joints.empty()) return;
   glm::vec3 top(0.0f, -1e30f, 0.0f);
   glm::vec3 sum(0.0f);
@@ -60,7 +62,7 @@ void add_label(const SkeletonPose& pose, const Performer& p, std::vector<Label>&
     sum += glm::vec3(joint);
   }
   const glm::vec3 centre = sum / static_cast<float>(pose.joints.size());
-  out.push_back({{centre.x, top.y + kLabelClearance, centre.z}, p.name, p.colour});
+  out.push_back({{centre.x, top.y + kLabelClearance + lift, centre.z}, p.name, p.colour});
 }
 
 // The blend's basic motion at the blend's frame and placement, translucent.
@@ -80,6 +82,7 @@ void build_scene_frame(const AppState& state, std::vector<Transform>& scratch, S
   out.poses.clear();
   out.trails.clear();
   out.labels.clear();
+  int drawn = 0;
   for (const Performer* figure : figures(state)) {
     const Performer& p = *figure;
     if (!p.visible || p.motion.frame_count < 1) continue;
@@ -88,7 +91,8 @@ void build_scene_frame(const AppState& state, std::vector<Transform>& scratch, S
     world_transforms(p.motion, frame, scratch);
     out.poses.push_back(
         make_skeleton_pose(p.motion.skeleton, scratch, placement(p), figure_style(p, state.view)));
-    add_label(out.poses.back(), p, out.labels);
+    const float lift = state.view.side_by_side ? 0.0f : kLabelStack * static_cast<float>(drawn++);
+    add_label(out.poses.back(), p, lift, out.labels);
     if (figure == &state.blend_figure && state.view.show_ghost)
       add_ghost(state, frame, scratch, out);
   }

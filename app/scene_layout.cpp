@@ -98,6 +98,12 @@ bool travels(const Box& sweep) {
   return !sweep.empty() && std::max(sweep.hi.x - sweep.lo.x, sweep.hi.z - sweep.lo.z) > kTravelling;
 }
 
+bool any_figure_travels(const AppState& state) {
+  for (const Performer* p : figures(state))
+    if (p->visible && travels(performer_sweep(*p))) return true;
+  return false;
+}
+
 glm::mat4 placement(const Performer& performer, const glm::vec3& offset) {
   const auto s = static_cast<float>(performer.unit.metres_per_unit);
   glm::mat4 m = glm::translate(glm::mat4(1.0f), offset);

@@ -23,6 +23,9 @@ struct Box {
 // 5 m horizontally.
 bool travels(const Box& sweep);
 
+// True when some visible figure travels (its own sweep, not the lanes side by side).
+bool any_figure_travels(const AppState& state);
+
 // The file-to-display transform of `performer`: scale to metres, turn by its yaw, move by its
 // offset (or by `offset` in the second form, e.g. zero to get the unplaced sweep).
 glm::mat4 placement(const Performer& performer);

@@ -169,22 +169,32 @@ class ArgumentParser {
 
   std::string parse_one(char kind, const std::string& arg) {
     switch (kind) {
-      case 'F': command_.paths.push_back(resolve(arg)); return "";
+      case 'F':
+        command_.paths.push_back(resolve(arg));
+        return "";
       case 'I':
-      case 'L': return parse_count(arg, 0);
-      case 'N': return parse_count(arg, 1);
-      case 'b': return parse_choice(arg, "on", "off");
-      case 'v': return parse_choice(arg, "side_by_side", "overlay");
-      case 'a': return parse_aspect_arg(arg);
-      case 'e': return parse_effector(arg);
+      case 'L':
+        return parse_count(arg, 0);
+      case 'N':
+        return parse_count(arg, 1);
+      case 'b':
+        return parse_choice(arg, "on", "off");
+      case 'v':
+        return parse_choice(arg, "side_by_side", "overlay");
+      case 'a':
+        return parse_aspect_arg(arg);
+      case 'e':
+        return parse_effector(arg);
       case 'g':
         if (arg == "auto") {
           command_.ints.push_back(0);
           return "";
         }
         return parse_count(arg, 1, " or 'auto'");
-      case 'r': return parse_bounded(arg, kMinBlendWeight, kMaxBlendWeight);
-      default: return parse_bounded(arg, spec_.lo, spec_.hi);
+      case 'r':
+        return parse_bounded(arg, kMinBlendWeight, kMaxBlendWeight);
+      default:
+        return parse_bounded(arg, spec_.lo, spec_.hi);
     }
   }
 

@@ -53,13 +53,27 @@ Status file_command(const ScriptCommand& c, AppState& state, ScriptHost& host) {
   Requests& r = state.requests;
   const std::string& path = c.paths.front();
   switch (c.op) {
-    case ScriptOp::Load: r.open_files = c.paths; break;
-    case ScriptOp::Add: r.add_files = c.paths; break;
-    case ScriptOp::Session: r.load_session = path; break;
-    case ScriptOp::Screenshot: r.screenshot = path; break;
-    case ScriptOp::Export: r.export_blend = path; break;
-    case ScriptOp::SaveSession: r.save_session = path; break;
-    default: r.save_graphs = path; break;
+    case ScriptOp::Load:
+      r.open_files = c.paths;
+      break;
+    case ScriptOp::Add:
+      r.add_files = c.paths;
+      break;
+    case ScriptOp::Session:
+      r.load_session = path;
+      break;
+    case ScriptOp::Screenshot:
+      r.screenshot = path;
+      break;
+    case ScriptOp::Export:
+      r.export_blend = path;
+      break;
+    case ScriptOp::SaveSession:
+      r.save_session = path;
+      break;
+    default:
+      r.save_graphs = path;
+      break;
   }
   return carry_out(c, state, host);
 }
@@ -86,10 +100,18 @@ Status analysis_command(const ScriptCommand& c, AppState& state, ScriptHost& hos
       s.per_part = c.ints[0] < 0;
       if (c.ints[0] >= 0) s.effector = c.ints[0];
       return Ok{};
-    case ScriptOp::OptionAlpha: s.alpha = c.numbers[0]; return Ok{};
-    case ScriptOp::OptionBeta: s.beta = c.numbers[0]; return Ok{};
-    case ScriptOp::OptionGaussians: s.gaussians = c.ints[0]; return Ok{};
-    case ScriptOp::OptionSmoothing: s.smoothing_s = c.numbers[0] / 1000.0; return Ok{};
+    case ScriptOp::OptionAlpha:
+      s.alpha = c.numbers[0];
+      return Ok{};
+    case ScriptOp::OptionBeta:
+      s.beta = c.numbers[0];
+      return Ok{};
+    case ScriptOp::OptionGaussians:
+      s.gaussians = c.ints[0];
+      return Ok{};
+    case ScriptOp::OptionSmoothing:
+      s.smoothing_s = c.numbers[0] / 1000.0;
+      return Ok{};
     case ScriptOp::OptionReference:
       if (Status st = performer_index(c, state, c.ints[0]); !st) return st;
       s.reference = c.ints[0];
@@ -185,12 +207,18 @@ Status blend_command(const ScriptCommand& c, AppState& state, ScriptHost& host, 
     case ScriptOp::Master:
       set_aspect_value(ratios, c.aspect, c.numbers[0]);
       return apply_edit(c, state, ratios);
-    case ScriptOp::Gain: ratios.style_gain = c.numbers[0]; return apply_edit(c, state, ratios);
-    case ScriptOp::Reset: return apply_edit(c, state, even_ratios(state.blend.shape()));
+    case ScriptOp::Gain:
+      ratios.style_gain = c.numbers[0];
+      return apply_edit(c, state, ratios);
+    case ScriptOp::Reset:
+      return apply_edit(c, state, even_ratios(state.blend.shape()));
     case ScriptOp::Undo:
-    case ScriptOp::Redo: return history_step(c, state);
-    case ScriptOp::MeasureSlider: return measure_slider(c, state, host, log);
-    default: return Ok{};  // ExpectReady: need_blend() passed
+    case ScriptOp::Redo:
+      return history_step(c, state);
+    case ScriptOp::MeasureSlider:
+      return measure_slider(c, state, host, log);
+    default:
+      return Ok{};  // ExpectReady: need_blend() passed
   }
 }
 
@@ -212,22 +240,35 @@ Status playback_command(const ScriptCommand& c, AppState& state) {
                               "timeline (" + std::to_string(timeline.frame_count) + " frames)");
       p.time = std::min(c.ints[0] * timeline.frame_time, timeline.duration);
       return Ok{};
-    case ScriptOp::Play: p.playing = true; return Ok{};
-    case ScriptOp::Pause: p.playing = false; return Ok{};
-    default: p.speed = static_cast<float>(c.numbers[0]); return Ok{};
+    case ScriptOp::Play:
+      p.playing = true;
+      return Ok{};
+    case ScriptOp::Pause:
+      p.playing = false;
+      return Ok{};
+    default:
+      p.speed = static_cast<float>(c.numbers[0]);
+      return Ok{};
   }
 }
 
 // The ViewOptions flag an on|off view command sets.
 bool ViewOptions::*view_flag(ScriptOp op) {
   switch (op) {
-    case ScriptOp::Ghost: return &ViewOptions::show_ghost;
-    case ScriptOp::Blend: return &ViewOptions::show_blend;
-    case ScriptOp::Aligned: return &ViewOptions::aligned;
-    case ScriptOp::Graphs: return &ViewOptions::show_graphs;
-    case ScriptOp::Panel: return &ViewOptions::show_panel;
-    case ScriptOp::Follow: return &ViewOptions::follow;
-    default: return &ViewOptions::show_blend_panel;  // Sliders
+    case ScriptOp::Ghost:
+      return &ViewOptions::show_ghost;
+    case ScriptOp::Blend:
+      return &ViewOptions::show_blend;
+    case ScriptOp::Aligned:
+      return &ViewOptions::aligned;
+    case ScriptOp::Graphs:
+      return &ViewOptions::show_graphs;
+    case ScriptOp::Panel:
+      return &ViewOptions::show_panel;
+    case ScriptOp::Follow:
+      return &ViewOptions::follow;
+    default:
+      return &ViewOptions::show_blend_panel;  // Sliders
   }
 }
 
@@ -252,7 +293,8 @@ Status run_command(const ScriptCommand& c, AppState& state, ScriptHost& host, st
     case ScriptOp::Screenshot:
     case ScriptOp::Export:
     case ScriptOp::SaveSession:
-    case ScriptOp::SaveGraphs: return file_command(c, state, host);
+    case ScriptOp::SaveGraphs:
+      return file_command(c, state, host);
     case ScriptOp::Mirror:
     case ScriptOp::OptionEffector:
     case ScriptOp::OptionAlpha:
@@ -260,7 +302,8 @@ Status run_command(const ScriptCommand& c, AppState& state, ScriptHost& host, st
     case ScriptOp::OptionGaussians:
     case ScriptOp::OptionSmoothing:
     case ScriptOp::OptionReference:
-    case ScriptOp::Wait: return analysis_command(c, state, host);
+    case ScriptOp::Wait:
+      return analysis_command(c, state, host);
     case ScriptOp::Set:
     case ScriptOp::Master:
     case ScriptOp::Gain:
@@ -268,12 +311,14 @@ Status run_command(const ScriptCommand& c, AppState& state, ScriptHost& host, st
     case ScriptOp::Undo:
     case ScriptOp::Redo:
     case ScriptOp::ExpectReady:
-    case ScriptOp::MeasureSlider: return blend_command(c, state, host, log);
+    case ScriptOp::MeasureSlider:
+      return blend_command(c, state, host, log);
     case ScriptOp::Seek:
     case ScriptOp::Frame:
     case ScriptOp::Play:
     case ScriptOp::Pause:
-    case ScriptOp::Speed: return playback_command(c, state);
+    case ScriptOp::Speed:
+      return playback_command(c, state);
     case ScriptOp::Render:
       for (int i = 0; i < c.ints[0]; ++i) host.render_frame(state, true);
       return Ok{};
@@ -285,7 +330,9 @@ Status run_command(const ScriptCommand& c, AppState& state, ScriptHost& host, st
     case ScriptOp::Panel:
     case ScriptOp::Sliders:
     case ScriptOp::Follow:
-    case ScriptOp::FrameAll: view_command(c, state); return Ok{};
+    case ScriptOp::FrameAll:
+      view_command(c, state);
+      return Ok{};
   }
   return Ok{};
 }

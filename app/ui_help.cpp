@@ -27,6 +27,7 @@ const std::vector<HelpEntry>& help_entries() {
       {"Blend", "Ctrl+Shift+Z, Ctrl+Y", "redo"},
       {"Files", "Ctrl+O", "the file window: open, add, sessions, export"},
       {"Files", "drop files on the window", "add motion files, or load a session (.json)"},
+      {"Files", "F12", "screenshot of the window: kosei-YYYYMMDD-HHMMSS.png"},
   };
   return entries;
 }

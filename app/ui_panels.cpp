@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
+#include <string>
 #include <string_view>
 
 #include "app/figures.h"
@@ -50,8 +52,16 @@ void blend_shortcuts(AppState& state) {
   if (help) state.view.show_help = !state.view.show_help;
 }
 
+// A new screenshot's file name in the working folder: kosei-YYYYMMDD-HHMMSS.png.
+std::string screenshot_name() {
+  const std::time_t now = std::time(nullptr);
+  char name[64];
+  std::strftime(name, sizeof name, "kosei-%Y%m%d-%H%M%S.png", std::localtime(&now));
+  return name;
+}
+
 // Space toggles playback, Left/Right step one frame, Home jumps to the start, Tab shows or
-// hides the scene panel, G the analysis graphs, Ctrl+O the file window.
+// hides the scene panel, G the analysis graphs, Ctrl+O the file window, F12 takes a screenshot.
 void handle_shortcuts(AppState& state, const PlaybackTimeline& timeline) {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantTextInput) return;
@@ -68,10 +78,23 @@ void handle_shortcuts(AppState& state, const PlaybackTimeline& timeline) {
   if (ImGui::IsKeyPressed('G', false)) state.view.show_graphs = !state.view.show_graphs;
   blend_shortcuts(state);
   if (io.KeyCtrl && ImGui::IsKeyPressed('O', false)) state.view.show_files = !state.view.show_files;
+  constexpr int kKeyF12 = 301;  // GLFW_KEY_F12
+  if (ImGui::IsKeyPressed(kKeyF12, false)) state.requests.screenshot = screenshot_name();
   if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Home), false)) {
     playback.time = 0.0;
     playback.playing = false;
   }
+}
+
+// The end of `text` that fits `width` pixels on one line, with a leading "..." when cut (file
+// paths: the file name is the part that matters).
+std::string fitted_tail(const std::string& text, float width) {
+  if (ImGui::CalcTextSize(text.c_str()).x <= width) return text;
+  for (size_t start = 1; start < text.size(); ++start) {
+    const std::string tail = "..." + text.substr(start);
+    if (ImGui::CalcTextSize(tail.c_str()).x <= width) return tail;
+  }
+  return "...";
 }
 
 void performer_details(Performer& p, int index, Requests& requests) {
@@ -86,9 +109,8 @@ void performer_details(Performer& p, int index, Requests& requests) {
   ImGui::TextUnformatted(p.name.c_str());
   ImGui::Indent(26.0f);
   ImGui::PushStyleColor(ImGuiCol_Text, dim_text());
-  ImGui::PushTextWrapPos(0.0f);
-  ImGui::TextUnformatted(p.source.c_str());
-  ImGui::PopTextWrapPos();
+  ImGui::TextUnformatted(fitted_tail(p.source, ImGui::GetContentRegionAvail().x).c_str());
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", p.source.c_str());
   const Motion& m = p.motion;
   ImGui::Text("%d joints  %d fr  %.0f fps  %.1f s  %.2f m", m.joint_count(), m.frame_count, m.fps(),
               m.duration(), p.stature * p.unit.metres_per_unit);
@@ -318,8 +340,9 @@ ScreenRegion free_view_region(const ViewOptions& view, int width, int height) {
   ScreenRegion region;
   region.lo = {2.0f * left / w - 1.0f, 2.0f * bottom / h - 1.0f};
   region.hi = {1.0f, 1.0f};
-  if (view.show_blend_panel)
-    region.hi.x = std::max(region.lo.x, 1.0f - 2.0f * (blend_panel_width(w) + 2.0f * kMargin) / w);
+  if (view.show_blend_panel)  // on a narrow window the view keeps half of what is left
+    region.hi.x = std::max(0.5f * (region.lo.x + 1.0f),
+                           1.0f - 2.0f * (blend_panel_width(w) + 2.0f * kMargin) / w);
   return region;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/captures.h"
 #include "app/playback.h"
 #include "app/ui.h"
 #include "app/ui_files.h"
@@ -110,6 +111,8 @@ int run_viewer(const Options& options, AppState& state) {
         0.9 * state.stats.frame_ms +
         0.1 * std::chrono::duration<double, std::milli>(Clock::now() - now).count();
     ++state.stats.rendered;
+    if (capture_requested(state))
+      take_captures(state, width, height, read_pixels_rgba(0, width, height));
     const bool last_frame = options.frames > 0 && frame + 1 >= options.frames;
     if (last_frame && !options.screenshot.empty()) {
       if (Status s = write_screenshot(options.screenshot, width, height); !s)

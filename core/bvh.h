@@ -24,10 +24,10 @@ namespace kosei {
 // channel values per frame, in file order (degrees for rotations, file units for positions).
 struct BvhFile {
   Skeleton skeleton;
-  double frame_time = 0.0;          // exactly as written in the file
+  double frame_time = 0.0;  // exactly as written in the file
   int frame_count = 0;
-  int channel_count = 0;            // sum of all joints' channels
-  std::vector<double> values;       // frame_count * channel_count
+  int channel_count = 0;       // sum of all joints' channels
+  std::vector<double> values;  // frame_count * channel_count
 };
 
 // Parses BVH text. `name` is used in error messages (normally the path).

@@ -15,16 +15,18 @@ struct Error {
   std::string message;
 
   // "FILE:LINE: message", "FILE: message" when line is 0, or just the message without a file.
+  // Built by appends only: GCC 12 at -O3 warns falsely (-Wrestrict, GCC PR 105329) on
+  // `"literal" + std::string` once inlined.
   std::string what() const {
     std::string out;
     if (!file.empty()) {
-      out += file;
-      if (line > 0) out += ":" + std::to_string(line);
-      out += ": ";
+      out.append(file);
+      if (line > 0) out.append(":").append(std::to_string(line));
+      out.append(": ");
     } else if (line > 0) {
-      out += "line " + std::to_string(line) + ": ";
+      out.append("line ").append(std::to_string(line)).append(": ");
     }
-    return out + message;
+    return out.append(message);
   }
 };
 

@@ -13,7 +13,9 @@ namespace kosei {
 namespace {
 
 // Vertical extent of the joints, the largest over all frames (max over frames of max y - min y).
-double height(const Motion& m) { return testing::vertical_extent(m); }
+double height(const Motion& m) {
+  return testing::vertical_extent(m);
+}
 
 // Largest distance between corresponding world joint and End Site positions. Joints of `b` are
 // matched to `a` by name (the exporter may reorder joints into depth-first order).

@@ -270,7 +270,7 @@ TEST(EffectorVelocity, RepairGlitchesInterpolatesSpikesAndHoldsStartupRuns) {
   std::vector<Vec3> track;
   for (int f = 0; f < 1000; ++f) track.emplace_back(0.01 * f, 0.5 * std::sin(0.05 * f), 0.0);
   const std::vector<Vec3> clean = track;
-  track[40].y() += 0.3;                                  // an isolated spike
+  track[40].y() += 0.3;                                 // an isolated spike
   for (int f = 0; f < 4; ++f) track[f].x() += 0.2 * f;  // start-up jumps
   EXPECT_GT(repair_glitches(track, 6.0), 0);
   // The spike is gone: the repaired sample lies on the line through its good neighbours.

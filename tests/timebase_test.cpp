@@ -145,7 +145,9 @@ TEST(Timebase, DownToThirtyAndBackToOneTwentyIsCloseForSmoothMotion) {
   EXPECT_GT(e.worst, 1e-5);  // the in-between frames really were interpolated
 }
 
-double height(const Motion& m) { return testing::vertical_extent(m); }
+double height(const Motion& m) {
+  return testing::vertical_extent(m);
+}
 
 // Real capture is jittery (the salsa hip turns up to 57 degrees in one 1/120 s frame), so single
 // in-between frames can be far off; the frames kept at 30 fps must come back exactly and the

@@ -46,7 +46,8 @@ TEST(ScriptParse, EveryCommandParses) {
       "option gaussians auto\noption smoothing_ms 25\noption reference 1\nwait\n"
       "set style 3 0.0\nset stop_pose 2 1.5 1\nmaster stop_time 1\ngain 0.5\nreset\nundo\nredo\n"
       "seek 1.25\nframe 40\nplay\npause\nspeed 0.5\nview overlay\nview side_by_side\n"
-      "ghost on\nblend off\naligned on\ngraphs off\npanel on\nsliders off\nfollow on\nframe_all\nrender "
+      "ghost on\nblend off\naligned on\ngraphs off\npanel on\nsliders off\nfollow "
+      "on\nframe_all\nrender "
       "3\nscreenshot out.png\n"
       "export blend.glb\nsave_session s2.json\nsave_graphs g.png\nexpect_ready\n"
       "measure_slider style 0 0 1 10\nmeasure_slider stop_time 1 -0.5 2 4 2\n";
@@ -351,12 +352,12 @@ TEST_F(ScriptRun, RunTimeErrorsNameTheLineAndStopTheScript) {
 TEST_F(ScriptRun, PlaybackViewAndOptionCommandsSetTheState) {
   const PlaybackTimeline timeline = make_timeline(state.performers);
   state.requests = Requests{};
-  ASSERT_EQ(
-      run("pause\nseek 1.5\nspeed 0.5\nview overlay\nghost on\nblend off\naligned off\n"
-          "graphs off\npanel off\nsliders off\nfollow on\nmirror 1 on\noption alpha 0.25\noption beta 30\n"
-          "option gaussians 5\noption smoothing_ms 20\noption reference 1\n"
-          "option effector per_part\n"),
-      "");
+  ASSERT_EQ(run("pause\nseek 1.5\nspeed 0.5\nview overlay\nghost on\nblend off\naligned off\n"
+                "graphs off\npanel off\nsliders off\nfollow on\nmirror 1 on\noption alpha "
+                "0.25\noption beta 30\n"
+                "option gaussians 5\noption smoothing_ms 20\noption reference 1\n"
+                "option effector per_part\n"),
+            "");
   EXPECT_FALSE(state.playback.playing);
   EXPECT_DOUBLE_EQ(state.playback.time, 1.5);
   EXPECT_FLOAT_EQ(state.playback.speed, 0.5f);

@@ -7,7 +7,8 @@ target_link_libraries(png_check PRIVATE PkgConfig::STB_IMAGE)
 kosei_warnings(png_check)
 
 set(KOSEI_VIEWER_TEST_DIR ${CMAKE_CURRENT_BINARY_DIR}/output)
-set(KOSEI_GL_TEST_ENV "ASAN_OPTIONS=detect_leaks=0")
+# The viewer remembers opened files in $XDG_CONFIG_HOME/kosei: tests keep theirs in the build.
+set(KOSEI_GL_TEST_ENV "ASAN_OPTIONS=detect_leaks=0;XDG_CONFIG_HOME=${KOSEI_VIEWER_TEST_DIR}/config")
 
 add_test(NAME viewer_headless_screenshot
          COMMAND ${CMAKE_COMMAND} -DKOSEI=$<TARGET_FILE:kosei> -DPNG_CHECK=$<TARGET_FILE:png_check>

@@ -96,7 +96,8 @@ bool has_colour(const unsigned char* p, unsigned rgb) {
   const double tsum = tr + tg + tb;
   const double sum = p[0] + p[1] + p[2];
   if (sum < tsum / 3.0) return false;
-  const double dr = p[0] / sum - tr / tsum, dg = p[1] / sum - tg / tsum, db = p[2] / sum - tb / tsum;
+  const double dr = p[0] / sum - tr / tsum, dg = p[1] / sum - tg / tsum,
+               db = p[2] / sum - tb / tsum;
   return dr * dr + dg * dg + db * db < 0.035 * 0.035;
 }
 

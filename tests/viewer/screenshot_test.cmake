@@ -15,8 +15,8 @@ endforeach()
 file(MAKE_DIRECTORY "${OUT_DIR}")
 
 set(size 1280x720)
-# The 3D view without the scene panel (left), the analysis graphs and the transport bar (bottom).
-set(view_region 354,0,926,303)
+# The 3D view between the scene panel (left) and the blend panel (right), above the graphs.
+set(view_region 354,0,581,303)
 
 function(render frames out)
   if(WINDOWED)

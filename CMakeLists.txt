@@ -18,6 +18,12 @@ option(KOSEI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 function(kosei_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                            -Wno-sign-conversion -Werror)
+  # GCC 12 at -O3 (Release) reports `"literal" + std::string` inside libstdc++ as overlapping
+  # memcpy (-Wrestrict, GCC bug 105329): a false positive in the standard library, not ours.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+     AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
 endfunction()
 
 if(KOSEI_SANITIZE)

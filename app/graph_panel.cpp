@@ -47,6 +47,15 @@ Cursor playback_cursor(const Analysis& a, double reference_frame) {
   return c;
 }
 
+// "left_hand", or "hands and feet" for all four limbs together, or the names joined by "+".
+std::string effectors_label(const std::vector<BodyPart>& effectors) {
+  if (effectors.empty()) return body_part_name(BodyPart::LeftHand);
+  if (effectors.size() == kLimbParts.size()) return "hands and feet";
+  std::string label = body_part_name(effectors[0]);
+  for (size_t i = 1; i < effectors.size(); ++i) label += std::string("+") + body_part_name(effectors[i]);
+  return label;
+}
+
 // The performer colours of the 3D view, by analysis index (same order as state.performers).
 glm::vec3 colour_of(const AppState& state, int k) {
   if (k >= 0 && k < static_cast<int>(state.performers.size()))
@@ -91,8 +100,7 @@ int speed_plot(ImDrawList* draw, const AppState& state, const Analysis& a, int k
   char title[160];
   std::snprintf(title, sizeof title, "%s%s: %s speed (normalised), %d segments", p.name.c_str(),
                 k == a.reference ? " (reference)" : "",
-                body_part_name(a.body.effectors.empty() ? BodyPart::LeftHand : a.body.effectors[0]),
-                std::max(0, static_cast<int>(p.segment_frames.size()) - 1));
+                effectors_label(a.body.effectors).c_str(), std::max(0, static_cast<int>(p.segment_frames.size()) - 1));
   draw_axes(draw, area, title, "frame", true, colour_u32(colour));
   shade_segment(draw, area, p.segment_frames, state.analysis.hovered_segment);
   for (int f : p.segment_frames) draw_vline(draw, area, f, colour_u32(colour, 0.45f), 1.0f);

@@ -76,7 +76,7 @@ const char* usage_text() {
          "  reset   undo   redo   (blend edits, undoable like the sliders)\n"
          "  seek SECONDS   frame N   play   pause   speed X (0.05..4)\n"
          "  view side_by_side|overlay   frame_all (fit the camera)\n"
-         "  ghost|blend|aligned|graphs|panel|sliders|follow on|off\n"
+         "  ghost|blend|aligned|graphs|panel|sliders|follow|help|files on|off\n"
          "  render N        render N frames, playback advancing one frame each\n"
          "  screenshot FILE.png   export FILE.gltf|.glb|.bvh   save_session FILE.json\n"
          "  save_graphs FILE.svg|.png   expect_ready (fails unless the blend is ready)\n"

@@ -61,6 +61,8 @@ const CommandSpec kCommands[] = {
     {"panel", ScriptOp::Panel, "b", "panel on|off"},
     {"sliders", ScriptOp::Sliders, "b", "sliders on|off"},
     {"follow", ScriptOp::Follow, "b", "follow on|off"},
+    {"help", ScriptOp::Help, "b", "help on|off"},
+    {"files", ScriptOp::Files, "b", "files on|off"},
     {"frame_all", ScriptOp::FrameAll, "", "frame_all"},
     {"render", ScriptOp::Render, "N", "render N"},
     {"screenshot", ScriptOp::Screenshot, "F", "screenshot FILE"},

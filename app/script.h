@@ -33,10 +33,10 @@
 //   play | pause                 start or stop playback
 //   speed X                      playback rate, 0.05 <= X <= 4
 //   view side_by_side|overlay    performers in lanes or overlaid
-//   ghost|blend|aligned|graphs|panel|sliders|follow on|off  the blend's ghost, the blend figure,
-//                                the originals following the blend's clock, the analysis graphs,
-//                                the scene panel, the blend sliders' panel, the camera following
-//                                the figures
+//   ghost|blend|aligned|graphs|panel|sliders|follow|help|files on|off  the blend's ghost, the
+//                                blend figure, the originals following the blend's clock, the
+//                                analysis graphs, the scene panel, the blend sliders' panel, the
+//                                camera following the figures, the help window, the file window
 //   frame_all                    fit the camera to the figures in the view the panels leave (it
 //                                turns follow on when they travel), at the next frame
 //   render N                     render N frames, playback advancing one frame each
@@ -90,6 +90,8 @@ enum class ScriptOp {
   Panel,
   Sliders,
   Follow,
+  Help,
+  Files,
   FrameAll,
   Render,
   Screenshot,

@@ -267,6 +267,10 @@ bool ViewOptions::*view_flag(ScriptOp op) {
       return &ViewOptions::show_panel;
     case ScriptOp::Follow:
       return &ViewOptions::follow;
+    case ScriptOp::Help:
+      return &ViewOptions::show_help;
+    case ScriptOp::Files:
+      return &ViewOptions::show_files;
     default:
       return &ViewOptions::show_blend_panel;  // Sliders
   }
@@ -330,6 +334,8 @@ Status run_command(const ScriptCommand& c, AppState& state, ScriptHost& host, st
     case ScriptOp::Panel:
     case ScriptOp::Sliders:
     case ScriptOp::Follow:
+    case ScriptOp::Help:
+    case ScriptOp::Files:
     case ScriptOp::FrameAll:
       view_command(c, state);
       return Ok{};

@@ -41,7 +41,7 @@ void status_line(const AppState& state) {
 
 // One effector (the paper: left hand), or per part: every limb segmented from its own.
 void effector_combo(AnalysisSettings& s) {
-  constexpr const char* kPerPart = "per part (4 limbs)";
+  constexpr const char* kPerPart = "per part";
   ImGui::SetNextItemWidth(120.0f);
   const char* current = s.per_part ? kPerPart : body_part_name(static_cast<BodyPart>(s.effector));
   if (!ImGui::BeginCombo("effector", current)) return;

@@ -47,7 +47,7 @@ TEST(ScriptParse, EveryCommandParses) {
       "set style 3 0.0\nset stop_pose 2 1.5 1\nmaster stop_time 1\ngain 0.5\nreset\nundo\nredo\n"
       "seek 1.25\nframe 40\nplay\npause\nspeed 0.5\nview overlay\nview side_by_side\n"
       "ghost on\nblend off\naligned on\ngraphs off\npanel on\nsliders off\nfollow "
-      "on\nframe_all\nrender "
+      "on\nhelp on\nfiles off\nframe_all\nrender "
       "3\nscreenshot out.png\n"
       "export blend.glb\nsave_session s2.json\nsave_graphs g.png\nexpect_ready\n"
       "measure_slider style 0 0 1 10\nmeasure_slider stop_time 1 -0.5 2 4 2\n";
@@ -86,6 +86,8 @@ TEST(ScriptParse, EveryCommandParses) {
                                           ScriptOp::Panel,
                                           ScriptOp::Sliders,
                                           ScriptOp::Follow,
+                                          ScriptOp::Help,
+                                          ScriptOp::Files,
                                           ScriptOp::FrameAll,
                                           ScriptOp::Render,
                                           ScriptOp::Screenshot,
@@ -116,10 +118,10 @@ TEST(ScriptParse, EveryCommandParses) {
   EXPECT_FALSE(c[25].flag);                             // overlay
   EXPECT_TRUE(c[26].flag);                              // side_by_side
   EXPECT_FALSE(c[28].flag);                             // blend off
-  EXPECT_EQ(c[41].ints, (std::vector<int>{0, 10, 0}));  // ENTRY, STEPS, LIST
-  EXPECT_EQ(c[41].numbers, (std::vector<double>{0.0, 1.0}));
-  EXPECT_EQ(c[42].ints, (std::vector<int>{1, 4, 2}));
-  EXPECT_EQ(c[42].numbers, (std::vector<double>{-0.5, 2.0}));
+  EXPECT_EQ(c[43].ints, (std::vector<int>{0, 10, 0}));  // ENTRY, STEPS, LIST
+  EXPECT_EQ(c[43].numbers, (std::vector<double>{0.0, 1.0}));
+  EXPECT_EQ(c[44].ints, (std::vector<int>{1, 4, 2}));
+  EXPECT_EQ(c[44].numbers, (std::vector<double>{-0.5, 2.0}));
 }
 
 TEST(ScriptParse, CommentsBlankLinesAndQuotedPaths) {

@@ -36,7 +36,14 @@ void render_viewer_frame(AppState& state, ViewerResources& resources, int width,
   const CameraView view = camera_view(state.camera, width, height);
   const PlaybackTimeline timeline = make_timeline(state);
   build_scene_frame(state, resources.scratch, resources.frame);
+  const long revision = state.blend.revision();
   draw_ui(state, timeline, resources.frame.labels, view);
+  // A slider moved in this UI pass: show the new blend in this very frame, not the next (the
+  // labels, already laid out, follow one frame later).
+  if (state.blend.revision() != revision) {
+    sync_blend_figures(state);
+    build_scene_frame(state, resources.scratch, resources.frame);
+  }
   glViewport(0, 0, width, height);
   resources.scene.draw(resources.frame, state, view);
 }

@@ -1,8 +1,11 @@
 #include "core/analysis.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
+#include <thread>
 
 #include "core/floor_alignment.h"
 #include "core/link_normalisation.h"
@@ -37,6 +40,43 @@ class StageClock {
   const AnalysisProgress& progress_;
   Clock::time_point start_, last_;
 };
+
+// Runs task(i) for every i in [0, count) on up to `threads` threads (0 = hardware concurrency),
+// the calling thread one of them; tasks must touch disjoint data. Returns the failure of the
+// lowest failing index (as a serial run stops at), after every task has finished; an exception
+// of a task is rethrown on the calling thread, the lowest index's first.
+template <typename Task>
+Status for_each_index(int count, int threads, const Task& task) {
+  int workers = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
+  workers = std::clamp(workers, 1, std::max(count, 1));
+  if (workers == 1) {
+    for (int i = 0; i < count; ++i)
+      if (Status s = task(i); !s) return s;
+    return Ok{};
+  }
+  std::vector<Status> status(static_cast<size_t>(count), Ok{});
+  std::vector<std::exception_ptr> thrown(static_cast<size_t>(count));
+  std::atomic<int> next{0};
+  auto work = [&] {
+    for (int i = next++; i < count; i = next++) {
+      try {
+        status[i] = task(i);
+      } catch (...) {
+        thrown[i] = std::current_exception();
+      }
+    }
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (int w = 1; w < workers; ++w) pool.emplace_back(work);
+    work();
+  }
+  for (int i = 0; i < count; ++i) {
+    if (thrown[i]) std::rethrow_exception(thrown[i]);
+    if (!status[i]) return status[i];
+  }
+  return Ok{};
+}
 
 Error performer_error(const NamedMotion& p, const std::string& message) {
   return Error{p.name, 0, message};
@@ -79,6 +119,7 @@ Result<PerformerAnalysis> load_performer(NamedMotion& input, bool mirror, double
     return performer_error(input,
                            "cannot find the waist, both hands and both feet in the skeleton");
   Motion m = mirror ? mirror_motion(input.motion, map) : std::move(input.motion);
+  input.motion = Motion{};  // the input is not needed any more: free it early (long performances)
   if (std::abs(m.fps() - fps) > 1e-9 * fps) m = resample(m, fps);
   p.motion = std::move(m);
   p.map = std::move(map);
@@ -89,24 +130,32 @@ Result<PerformerAnalysis> load_performer(NamedMotion& input, bool mirror, double
 Result<std::vector<PerformerAnalysis>> prepare(std::vector<NamedMotion>& inputs,
                                                const AnalysisOptions& o) {
   const double fps = inputs[o.reference].motion.fps();
-  std::vector<PerformerAnalysis> out;
-  for (size_t k = 0; k < inputs.size(); ++k) {
-    auto p = load_performer(inputs[k], is_mirrored(o, static_cast<int>(k)), fps);
+  const int count = static_cast<int>(inputs.size());
+  std::vector<PerformerAnalysis> out(inputs.size());
+  Status loaded = for_each_index(count, o.threads, [&](int k) -> Status {
+    auto p = load_performer(inputs[k], is_mirrored(o, k), fps);
     if (!p) return p.error();
-    out.push_back(std::move(p.value()));
-  }
+    out[k] = std::move(p.value());
+    return Ok{};
+  });
+  if (!loaded) return loaded.error();
   const Skeleton reference =
       o.reference_skeleton ? *o.reference_skeleton : out[o.reference].motion.skeleton;
   const BodyMap reference_map = find_body_map(reference);
-  for (PerformerAnalysis& p : out) {
-    auto normalised = normalise_link_lengths(p.motion, p.map, reference, reference_map);
-    if (!normalised) return Error{p.name, 0, normalised.error().what()};
-    p.motion = std::move(normalised.value());
-  }
+  Status normalised = for_each_index(count, o.threads, [&](int k) -> Status {
+    PerformerAnalysis& p = out[k];
+    auto n = normalise_link_lengths(p.motion, p.map, reference, reference_map);
+    if (!n) return Error{p.name, 0, n.error().what()};
+    p.motion = std::move(n.value());
+    return Ok{};
+  });
+  if (!normalised) return normalised.error();
   const FloorPlacement target =
       start_placement(out[o.reference].motion, out[o.reference].map, o.placement_window_s);
-  for (PerformerAnalysis& p : out)
-    p.motion = align_start_on(p.motion, p.map, target, o.placement_window_s);
+  for_each_index(count, o.threads, [&](int k) -> Status {
+    out[k].motion = align_start_on(out[k].motion, out[k].map, target, o.placement_window_s);
+    return Ok{};
+  });
   return out;
 }
 
@@ -251,29 +300,36 @@ Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions&
   clock.lap("prepare", 0.15);
 
   const std::vector<BodyPart> effectors = alignment_effectors(o);
-  for (PerformerAnalysis& p : a.performers) {
+  Status velocities = for_each_index(k_count, o.threads, [&](int k) -> Status {
+    PerformerAnalysis& p = a.performers[k];
     if (Status s = validate_effectors(p.motion, p.map, effectors, o.velocity); !s)
       return Error{p.name, 0, s.error().what()};
     p.velocities = effector_velocities(p.motion, p.map, effectors, o.velocity);
-  }
+    return Ok{};
+  });
+  if (!velocities) return velocities.error();
   clock.lap("velocities", 0.2);
 
   a.alignments.resize(k_count);
   std::vector<std::vector<DtwStep>> paths(k_count);
   const auto& ref = a.performers[o.reference].velocities;
   const int dims = 3 * static_cast<int>(effectors.size());
-  for (int k = 0; k < k_count; ++k) {
-    if (k == o.reference) continue;
+  Status aligned = for_each_index(k_count, o.threads, [&](int k) -> Status {
+    if (k == o.reference) return Ok{};
     auto r = dtw_align(feature_view(ref.features, dims),
                        feature_view(a.performers[k].velocities.features, dims), o.dtw);
     if (!r) return Error{a.performers[k].name, 0, r.error().what()};
-    if (r->touched_band_edge)
-      a.warnings.push_back(a.performers[k].name +
-                           ": the alignment path touches the edge of its DTW band (band " +
-                           std::to_string(r->band) + " frames); the alignment may not be optimal");
     paths[k] = r->path;
     a.alignments[k] = std::move(r.value());
-  }
+    return Ok{};
+  });
+  if (!aligned) return aligned.error();
+  for (int k = 0; k < k_count; ++k)
+    if (a.alignments[k].touched_band_edge)
+      a.warnings.push_back(a.performers[k].name +
+                           ": the alignment path touches the edge of its DTW band (band " +
+                           std::to_string(a.alignments[k].band) +
+                           " frames); the alignment may not be optimal");
   clock.lap("dtw", 0.7);
 
   a.timeline = merge_paths(paths, o.reference, a.performers[o.reference].motion.frame_count);
@@ -283,33 +339,45 @@ Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions&
     frame_counts.push_back(p.motion.frame_count);
     speeds.push_back(p.velocities.speed);
   }
-  auto body = segment_timeline(a.timeline, speeds, effectors, frame_counts, o, a.fps);
-  if (!body) return body.error();
-  a.body = std::move(body.value());
+  // List 0: the whole body; then, in per-part mode, one per limb. Independent of each other.
+  const int lists = o.per_part ? 1 + static_cast<int>(kLimbParts.size()) : 1;
+  std::vector<TimelineSegmentation> segmentations(static_cast<size_t>(lists));
+  Status segmented = for_each_index(lists, o.threads, [&](int list) -> Status {
+    auto seg =
+        list == 0
+            ? segment_timeline(a.timeline, speeds, effectors, frame_counts, o, a.fps)
+            : segment_timeline(
+                  a.timeline,
+                  performer_speeds(a.performers, {kLimbParts[list - 1]}, o.velocity),
+                  {kLimbParts[list - 1]}, frame_counts, o, a.fps);
+    if (!seg) return seg.error();
+    segmentations[list] = std::move(seg.value());
+    return Ok{};
+  });
+  if (!segmented) return segmented.error();
+  a.body = std::move(segmentations[0]);
   for (int k = 0; k < k_count; ++k) {
     a.performers[k].segment_frames = a.body.performer_frames[k];
     a.performers[k].part_segment_frames.fill(a.body.performer_frames[k]);
   }
-  if (o.per_part) {
-    for (BodyPart part : kLimbParts) {
-      auto limb = segment_timeline(a.timeline, performer_speeds(a.performers, {part}, o.velocity),
-                                   {part}, frame_counts, o, a.fps);
-      if (!limb) return limb.error();
-      for (int k = 0; k < k_count; ++k)
-        a.performers[k].part_segment_frames[static_cast<int>(part)] = limb->performer_frames[k];
-      a.limbs.push_back(std::move(limb.value()));
-    }
+  for (int list = 1; list < lists; ++list) {
+    const BodyPart part = kLimbParts[list - 1];
+    for (int k = 0; k < k_count; ++k)
+      a.performers[k].part_segment_frames[static_cast<int>(part)] =
+          segmentations[list].performer_frames[k];
+    a.limbs.push_back(std::move(segmentations[list]));
   }
   clock.lap("segmentation", 0.85);
 
   a.baseline = segment_by_speed_minima(a.performers[o.reference].velocities.speed, o.baseline);
   clock.lap("baseline", 0.87);
 
-  for (PerformerAnalysis& p : a.performers) {
-    if (Status s = decompose_performer(p); !s) return s.error();
+  Status decomposed = for_each_index(
+      k_count, o.threads, [&](int k) { return decompose_performer(a.performers[k]); });
+  if (!decomposed) return decomposed.error();
+  for (const PerformerAnalysis& p : a.performers)
     a.max_reconstruction_error_rad =
         std::max(a.max_reconstruction_error_rad, p.max_reconstruction_error_rad);
-  }
   clock.lap("decomposition", 1.0);
   clock.total();
   return a;

@@ -75,6 +75,11 @@ struct AnalysisOptions {
   SpeedMinimaOptions baseline;
   double placement_window_s = 0.5;  // start placement window for floor alignment
   AnalysisProgress progress;        // optional; not part of the analysis's result
+  // Worker threads for the independent work of a stage (per performer: prepare, velocities, the
+  // DTW against the reference, decomposition; per boundary list: segmentation, and the baseline
+  // beside it): 0 = std::thread::hardware_concurrency(), 1 = all on the calling thread. The
+  // result is bit for bit the same for every value; it is not part of the analysis's settings.
+  int threads = 0;
 };
 
 // One performer after analysis.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "core/bvh.h"
 #include "core/demo.h"
@@ -260,6 +261,89 @@ TEST(Analysis, ReconstructionIsExactOnEverySharedFilePair) {
     for (const PerformerAnalysis& p : r->performers)
       EXPECT_LE(p.max_root_reconstruction_error, 1e-9 * 200.0) << p.name;
   }
+}
+
+// True when both vectors hold the same bytes (bit for bit equal doubles, quaternions, vectors).
+template <typename T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+void expect_same_segmentation(const TimelineSegmentation& a, const TimelineSegmentation& b) {
+  EXPECT_TRUE(same_bits(a.speed_curve, b.speed_curve));
+  EXPECT_TRUE(same_bits(a.boundaries.position, b.boundaries.position));
+  EXPECT_EQ(a.performer_frames, b.performer_frames);
+}
+
+TEST(Analysis, ThreadsGiveBitForBitTheSerialResult) {
+  DemoOptions other;
+  other.seed = 7;
+  auto pair = generate_demo_pair();
+  auto third = generate_demo_pair(other);
+  const std::vector<NamedMotion> in = {
+      {"a", pair[0].motion}, {"b", pair[1].motion}, {"c", third[1].motion}};
+  AnalysisOptions serial;
+  serial.per_part = true;  // five independent segmentations as well
+  serial.mirrored = {2};
+  serial.threads = 1;
+  AnalysisOptions threaded = serial;
+  threaded.threads = 3;  // three workers even on a one-core machine
+  auto s = analyze(in, serial);
+  auto t = analyze(in, threaded);
+  ASSERT_TRUE(s.ok() && t.ok());
+  ASSERT_EQ(s->performers.size(), t->performers.size());
+  for (size_t k = 0; k < s->performers.size(); ++k) {
+    const PerformerAnalysis& x = s->performers[k];
+    const PerformerAnalysis& y = t->performers[k];
+    EXPECT_TRUE(same_bits(x.motion.rotations, y.motion.rotations)) << k;
+    EXPECT_TRUE(same_bits(x.motion.root_positions, y.motion.root_positions)) << k;
+    EXPECT_TRUE(same_bits(x.velocities.features, y.velocities.features)) << k;
+    EXPECT_EQ(x.segment_frames, y.segment_frames) << k;
+    EXPECT_EQ(x.part_segment_frames, y.part_segment_frames) << k;
+    EXPECT_TRUE(same_bits(x.decomposition.style, y.decomposition.style)) << k;
+    EXPECT_TRUE(same_bits(x.decomposition.root_style, y.decomposition.root_style)) << k;
+    EXPECT_EQ(x.max_reconstruction_error_rad, y.max_reconstruction_error_rad) << k;
+    EXPECT_EQ(s->alignments[k].path, t->alignments[k].path) << k;
+    EXPECT_EQ(s->alignments[k].cost, t->alignments[k].cost) << k;
+  }
+  EXPECT_EQ(s->timeline.frames, t->timeline.frames);
+  expect_same_segmentation(s->body, t->body);
+  ASSERT_EQ(s->limbs.size(), 4u);
+  ASSERT_EQ(t->limbs.size(), 4u);
+  for (size_t l = 0; l < 4; ++l) expect_same_segmentation(s->limbs[l], t->limbs[l]);
+  EXPECT_TRUE(same_bits(s->baseline.position, t->baseline.position));
+  EXPECT_EQ(s->warnings, t->warnings);
+}
+
+TEST(Analysis, ThreadedErrorsNameTheFirstFailingPerformer) {
+  auto pair = generate_demo_pair();
+  Motion broken = pair[1].motion;
+  broken.rotations.pop_back();  // invalid: fewer rotations than frames x joints
+  const std::vector<NamedMotion> in = {
+      {"a", pair[0].motion}, {"b.bvh", broken}, {"c.bvh", broken}};
+  for (int threads : {1, 3}) {
+    AnalysisOptions o;
+    o.threads = threads;
+    auto r = analyze(in, o);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().file, "b.bvh") << threads;
+  }
+}
+
+TEST(Analysis, ANarrowDtwBandIsReportedAsAWarning) {
+  AnalysisOptions o;
+  o.dtw.band = 2;  // the demo pair's timing differs by far more than two frames
+  auto narrow = analyze(demo_inputs(), o);
+  ASSERT_TRUE(narrow.ok()) << narrow.error().what();
+  EXPECT_TRUE(narrow->alignments[1].touched_band_edge);
+  ASSERT_EQ(narrow->warnings.size(), 1u);
+  EXPECT_NE(narrow->warnings[0].find("band"), std::string::npos);
+  EXPECT_EQ(narrow->warnings[0].rfind(narrow->performers[1].name, 0), 0u);
+  auto automatic = analyze(demo_inputs());
+  ASSERT_TRUE(automatic.ok());
+  EXPECT_FALSE(automatic->alignments[1].touched_band_edge);
+  EXPECT_TRUE(automatic->warnings.empty());
 }
 
 }  // namespace

@@ -383,5 +383,35 @@ TEST(Dtw, IsDeterministic) {
   }
 }
 
+// `frames` frames of smooth_signal at a random-walk time warp: normalised times from 0 to 1 whose
+// increments are independent uniform draws in [0.4, 1.6] times their mean.
+std::vector<double> random_walk_warped(std::mt19937& rng, int frames) {
+  std::uniform_real_distribution<double> step(0.4, 1.6);
+  std::vector<double> u(frames, 0.0);
+  for (int j = 1; j < frames; ++j) u[j] = u[j - 1] + step(rng);
+  std::vector<double> out;
+  for (int j = 0; j < frames; ++j)
+    for (double x : smooth_signal(u[j] / u[frames - 1])) out.push_back(x);
+  return out;
+}
+
+TEST(Dtw, AutomaticBandEqualsFullDtwOnRandomWalkWarps) {
+  std::mt19937 rng(21);
+  for (const auto& [n, m] : {std::pair{500, 450}, std::pair{1200, 1300}, std::pair{2000, 1800}}) {
+    const std::vector<double> a = random_walk_warped(rng, n);
+    const std::vector<double> b = random_walk_warped(rng, m);
+    DtwOptions full;
+    full.band = 0;
+    const DtwResult exact = align(a, b, 3, full);
+    const DtwResult automatic = align(a, b, 3, DtwOptions{});
+    EXPECT_FALSE(automatic.touched_band_edge) << n;
+    EXPECT_GT(automatic.band, 0) << n;  // banded, not full
+    EXPECT_LT(automatic.cells, exact.cells) << n;
+    EXPECT_EQ(automatic.path, exact.path) << n;
+    EXPECT_NEAR(automatic.cost, exact.cost, 1e-12 * exact.cost) << n;
+    EXPECT_GT(band_needed(exact, n, m), 5.0) << n;  // the warp is not the diagonal
+  }
+}
+
 }  // namespace
 }  // namespace kosei

@@ -1,5 +1,7 @@
 #include "cli/analysis_args.h"
 
+#include <iostream>
+
 #include "core/motion_io.h"
 
 namespace kosei::cli {
@@ -78,6 +80,16 @@ Result<std::vector<NamedMotion>> load_performances(const std::vector<std::string
     out.push_back({path, std::move(m.value())});
   }
   return out;
+}
+
+Result<Analysis> analyse_files(const std::vector<std::string>& paths,
+                               const AnalysisOptions& options) {
+  auto performers = load_performances(paths);
+  if (!performers) return performers.error();
+  auto analysis = analyze(std::move(performers.value()), options);
+  if (!analysis) return analysis.error();
+  for (const std::string& w : analysis->warnings) std::cerr << "kosei-cli: warning: " << w << "\n";
+  return analysis;
 }
 
 std::optional<AnalysisOptions> analysis_options(const Args& args, int count, std::string& error) {

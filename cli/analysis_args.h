@@ -20,6 +20,11 @@ std::optional<AnalysisOptions> analysis_options(const Args& args, int count, std
 // Loads every file in `paths` (any format load_motion() reads), named by its path.
 Result<std::vector<NamedMotion>> load_performances(const std::vector<std::string>& paths);
 
+// Loads `paths` (load_performances()) and analyses them with `options`, printing the analysis's
+// warnings to stderr ("kosei-cli: warning: ..."). Errors: the files' or the analysis's.
+Result<Analysis> analyse_files(const std::vector<std::string>& paths,
+                               const AnalysisOptions& options);
+
 // Help text for the options above.
 extern const char* const kAnalysisUsage;
 

@@ -34,11 +34,8 @@ int run_analyze(const std::vector<std::string>& raw) {
   if (args->positional.size() < 2) return usage_error("analyze needs at least two files", kUsage);
   auto options = analysis_options(*args, static_cast<int>(args->positional.size()), error);
   if (!options) return usage_error(error, kUsage);
-  auto performers = load_performances(args->positional);
-  if (!performers) return fail(performers.error().what());
-  auto analysis = analyze(std::move(performers.value()), *options);
+  auto analysis = analyse_files(args->positional, *options);
   if (!analysis) return fail(analysis.error().what());
-  for (const std::string& w : analysis->warnings) std::cerr << "kosei-cli: warning: " << w << "\n";
   auto json = analysis_json(*analysis, {args->flags.count("--timings") > 0});
   if (args->flags.count("--timings")) json["peak_rss_mb"] = peak_rss_mb();
   const std::string text = json.dump(1) + "\n";

@@ -176,11 +176,8 @@ int run_blend(const std::vector<std::string>& raw) {
       (overwrites_input(save_path, files) || overwrites_input(save_path, {skeleton_path, *out})))
     return fail(save_path + ": refusing to overwrite an input file");
 
-  auto performers = load_performances(files);
-  if (!performers) return fail(performers.error().what());
-  auto analysis = analyze(std::move(performers.value()), *options);
+  auto analysis = analyse_files(files, *options);
   if (!analysis) return fail(analysis.error().what());
-  for (const std::string& w : analysis->warnings) std::cerr << "kosei-cli: warning: " << w << "\n";
   auto shape = ratio_shape(*analysis);
   if (!shape) return fail(shape.error().what());
   auto ratios = blend_ratios(*args, *shape, session ? &*session : nullptr, session_path);

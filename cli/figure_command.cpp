@@ -67,11 +67,8 @@ int run_figure(const std::vector<std::string>& raw) {
   auto options = analysis_options(*args, static_cast<int>(args->positional.size()), error);
   if (!options) return usage_error(error, kUsage);
 
-  auto performers = load_performances(args->positional);
-  if (!performers) return fail(performers.error().what());
-  auto analysis = analyze(std::move(performers.value()), *options);
+  auto analysis = analyse_files(args->positional, *options);
   if (!analysis) return fail(analysis.error().what());
-  for (const std::string& w : analysis->warnings) std::cerr << "kosei-cli: warning: " << w << "\n";
   const std::string svg = analysis_figure_svg(*analysis, *figure);
   if (Status s = write_file_atomic(*out, svg); !s) return fail(s.error().what());
   std::cerr << "wrote " << *out << " (" << analysis->body.boundaries.segment_count()

@@ -73,6 +73,11 @@ AnalysisSettings settings_of(const AnalysisOptions& o, AppState& state) {
 void load_session_file(AppState& state, const std::string& path) {
   Result<Session> session = load_session(path);
   if (!session) return notify(state, session.error().what(), true);
+  if (path == state.restoring) {  // a crashed session's autosave: ours from now on
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
+    state.restoring.clear();
+  }
   if (!session->reference_skeleton_path.empty())
     notify(state, path + ": the viewer normalises to the reference performer's own skeleton",
            false);

@@ -142,6 +142,10 @@ struct AppState {
   std::vector<Performer> performers;
   std::vector<std::string> errors;  // load errors, shown in the UI
   std::vector<Notice> notices;      // messages shown until dismissed
+  // An autosave left by a crashed kosei (autosave.h), offered for restoring ("" = none), and the
+  // one being restored (removed once its session loaded).
+  std::string restore_offer;
+  std::string restoring;
   Playback playback;
   ViewOptions view;
   OrbitCamera camera;

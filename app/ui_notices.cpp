@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <string>
 
 namespace kosei {
@@ -14,12 +15,32 @@ constexpr float kWidth = 520.0f;
 
 }  // namespace
 
+namespace {
+
+// "kosei was not closed properly ..." with Restore and Discard.
+void restore_offer(AppState& state) {
+  ImGui::TextWrapped("kosei was not closed properly. Restore the session it autosaved?");
+  ImGui::TextDisabled("%s", state.restore_offer.c_str());
+  if (ImGui::Button("Restore")) {
+    state.requests.load_session = state.restore_offer;
+    state.restoring = std::exchange(state.restore_offer, {});
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Discard")) {
+    std::error_code ec;
+    std::filesystem::remove(state.restore_offer, ec);
+    state.restore_offer.clear();
+  }
+}
+
+}  // namespace
+
 void draw_notices(AppState& state) {
   const double now = ImGui::GetTime();
   std::erase_if(state.notices, [now](const Notice& n) {
     return !n.error && n.shown_at >= 0.0 && now - n.shown_at > kInfoSeconds;
   });
-  if (state.notices.empty()) return;
+  if (state.notices.empty() && state.restore_offer.empty()) return;
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(0.5f * display.x, 12.0f), ImGuiCond_Always, ImVec2(0.5f, 0.0f));
   ImGui::SetNextWindowSize(ImVec2(std::min(kWidth, display.x - 24.0f), 0.0f), ImGuiCond_Always);
@@ -29,6 +50,7 @@ void draw_notices(AppState& state) {
                                  ImGuiWindowFlags_AlwaysAutoResize |
                                  ImGuiWindowFlags_NoFocusOnAppearing;
   if (ImGui::Begin("##notices", nullptr, flags)) {
+    if (!state.restore_offer.empty()) restore_offer(state);
     int dismiss = -1;
     for (int i = 0; i < static_cast<int>(state.notices.size()); ++i) {
       Notice& n = state.notices[static_cast<size_t>(i)];

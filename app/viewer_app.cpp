@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/autosave.h"
 #include "app/captures.h"
 #include "app/playback.h"
 #include "app/ui.h"
@@ -83,10 +84,19 @@ int run_viewer(const Options& options, AppState& state) {
   if (Status s = ui.init(w.window); !s) return fail(s.error().what());
   for (const std::string& e : state.errors) std::cerr << "kosei: error: " << e << "\n";
 
+  // Unsaved work survives a crash: the session is autosaved while the window is open, and a
+  // crashed session's autosave is offered for restoring.
+  Autosaver autosave(autosave_folder());
+  if (const std::vector<std::string> orphans = orphaned_autosaves(autosave_folder());
+      !orphans.empty())
+    state.restore_offer = orphans.front();
+
   using Clock = std::chrono::steady_clock;
-  auto last = Clock::now();
+  const auto start = Clock::now();
+  auto last = start;
   for (int frame = 0; !glfwWindowShouldClose(w.window); ++frame) {
     glfwPollEvents();
+    autosave.update(state, std::chrono::duration<double>(Clock::now() - start).count());
     // Dropped motion files are added as performers, a dropped session is loaded (ui_files.h).
     request_dropped_files(dropped, state.requests, state.notices);
     dropped.clear();

@@ -22,6 +22,8 @@ if(KOSEI_BUILD_VIEWER)
     KOSEI_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
     KOSEI_CLI_PATH="$<TARGET_FILE:kosei-cli>")
   kosei_warnings(kosei_app_tests)
-  gtest_discover_tests(kosei_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # The editor remembers recent files in $XDG_CONFIG_HOME/kosei: tests keep theirs in the build.
+  gtest_discover_tests(kosei_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
+                       ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/app-config")
   add_subdirectory(viewer)
 endif()

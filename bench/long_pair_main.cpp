@@ -1,6 +1,6 @@
 // long_pair OUT_DIR [FRAMES]: writes the long salsa pair of the scale benchmark
 // (bench/long_performance.h, 72,000 frames by default) as OUT_DIR/long_60_10.bvh and
-// OUT_DIR/long_61_10.bvh, for `kosei-cli analyze ... --mirror 1 --timings`.
+// OUT_DIR/long_61_10.bvh (creating OUT_DIR), for `kosei-cli analyze ... --mirror 1 --timings`.
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
     std::cerr << "long_pair: " << pair.error().what() << "\n";
     return 1;
   }
+  std::error_code ignored;
+  std::filesystem::create_directories(argv[1], ignored);  // save_bvh reports a real failure
   const char* names[] = {"long_60_10.bvh", "long_61_10.bvh"};
   for (int k = 0; k < 2; ++k) {
     const std::string path = (std::filesystem::path(argv[1]) / names[k]).string();

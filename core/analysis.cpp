@@ -41,14 +41,24 @@ class StageClock {
   Clock::time_point start_, last_;
 };
 
-// Runs task(i) for every i in [0, count) on up to `threads` threads (0 = hardware concurrency),
-// the calling thread one of them; tasks must touch disjoint data. Returns the failure of the
+// The number of threads for AnalysisOptions::threads (0 = automatic) on `inputs`.
+int worker_count(int threads, const std::vector<NamedMotion>& inputs) {
+  if (threads > 0) return threads;
+  long long largest = 0;
+  for (const NamedMotion& p : inputs)
+    largest = std::max(
+        largest, static_cast<long long>(p.motion.frame_count) * p.motion.skeleton.joint_count());
+  if (largest < kParallelJointFrames) return 1;
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+// Runs task(i) for every i in [0, count) on up to `threads` threads (>= 1), the calling thread
+// one of them; tasks must touch disjoint data. Returns the failure of the
 // lowest failing index (as a serial run stops at), after every task has finished; an exception
 // of a task is rethrown on the calling thread, the lowest index's first.
 template <typename Task>
 Status for_each_index(int count, int threads, const Task& task) {
-  int workers = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
-  workers = std::clamp(workers, 1, std::max(count, 1));
+  const int workers = std::clamp(threads, 1, std::max(count, 1));
   if (workers == 1) {
     for (int i = 0; i < count; ++i)
       if (Status s = task(i); !s) return s;
@@ -97,6 +107,7 @@ Status validate_options(int count, const AnalysisOptions& o) {
   if (!(o.dtw.beta >= 0.0) || !std::isfinite(o.dtw.beta))
     return Error{"", 0, "beta must be a finite number >= 0"};
   if (o.mixture.components < 0) return Error{"", 0, "number of segments must be >= 0"};
+  if (o.threads < 0) return Error{"", 0, "threads must be >= 0 (0 = automatic)"};
   return Ok{};
 }
 
@@ -128,11 +139,11 @@ Result<PerformerAnalysis> load_performer(NamedMotion& input, bool mirror, double
 
 // Stage 1: every performer mirrored, resampled, normalised and placed on the floor.
 Result<std::vector<PerformerAnalysis>> prepare(std::vector<NamedMotion>& inputs,
-                                               const AnalysisOptions& o) {
+                                               const AnalysisOptions& o, int threads) {
   const double fps = inputs[o.reference].motion.fps();
   const int count = static_cast<int>(inputs.size());
   std::vector<PerformerAnalysis> out(inputs.size());
-  Status loaded = for_each_index(count, o.threads, [&](int k) -> Status {
+  Status loaded = for_each_index(count, threads, [&](int k) -> Status {
     auto p = load_performer(inputs[k], is_mirrored(o, k), fps);
     if (!p) return p.error();
     out[k] = std::move(p.value());
@@ -142,7 +153,7 @@ Result<std::vector<PerformerAnalysis>> prepare(std::vector<NamedMotion>& inputs,
   const Skeleton reference =
       o.reference_skeleton ? *o.reference_skeleton : out[o.reference].motion.skeleton;
   const BodyMap reference_map = find_body_map(reference);
-  Status normalised = for_each_index(count, o.threads, [&](int k) -> Status {
+  Status normalised = for_each_index(count, threads, [&](int k) -> Status {
     PerformerAnalysis& p = out[k];
     auto n = normalise_link_lengths(p.motion, p.map, reference, reference_map);
     if (!n) return Error{p.name, 0, n.error().what()};
@@ -152,7 +163,7 @@ Result<std::vector<PerformerAnalysis>> prepare(std::vector<NamedMotion>& inputs,
   if (!normalised) return normalised.error();
   const FloorPlacement target =
       start_placement(out[o.reference].motion, out[o.reference].map, o.placement_window_s);
-  for_each_index(count, o.threads, [&](int k) -> Status {
+  for_each_index(count, threads, [&](int k) -> Status {
     out[k].motion = align_start_on(out[k].motion, out[k].map, target, o.placement_window_s);
     return Ok{};
   });
@@ -208,15 +219,45 @@ std::vector<std::vector<double>> performer_speeds(const std::vector<PerformerAna
   return out;
 }
 
+// The index of the segment of `keys` holding frame t, searching on from segment k (as
+// recompose() does).
+size_t key_segment(const std::vector<BoundaryKey>& keys, double t, size_t k) {
+  while (k + 2 < keys.size() && t >= keys[k + 1].frame) ++k;
+  return k;
+}
+
+// The segment parameter of frame t in segment k of `keys`, clamped to [0, 1].
+double key_parameter(const std::vector<BoundaryKey>& keys, size_t k, double t) {
+  if (keys.size() < 2) return 0.0;
+  return std::clamp(segment_parameter(t, keys[k].frame, keys[k + 1].frame), 0.0, 1.0);
+}
+
 // The largest angle between the motion's rotations and the recomposed ones, and the largest root
-// position difference.
+// position difference. The recomposed values are recompose(m, d)'s (the same operations, so the
+// same bits), computed frame by frame instead of as a whole copy of the motion: on a 10 minute
+// performance that copy was the largest transient allocation of the analysis.
 std::pair<double, double> reconstruction_error(const Motion& m, const Decomposition& d) {
-  const Motion back = recompose(m, d);
+  const int joints = d.joint_count;
+  std::vector<size_t> segment(static_cast<size_t>(joints), 0);
   double angle = 0.0, root = 0.0;
-  for (size_t i = 0; i < m.rotations.size(); ++i)
-    angle = std::max(angle, quat_angle_between(m.rotations[i], back.rotations[i]));
-  for (int f = 0; f < m.frame_count; ++f)
-    root = std::max(root, (m.root_positions[f] - back.root_positions[f]).norm());
+  for (int f = 0; f < d.frame_count; ++f)
+    for (int j = 0; j < joints; ++j) {
+      const std::vector<BoundaryKey>& keys = d.keys[j];
+      const size_t k = segment[j] = key_segment(keys, f, segment[j]);
+      const double s = key_parameter(keys, k, f);
+      const Quat basic = keys.size() < 2
+                             ? keys.front().rotation
+                             : basic_key_rotation(keys[k], keys[k + 1], s, d.heading_joint[j] != 0);
+      const size_t i = static_cast<size_t>(f) * joints + j;
+      const Quat back = (basic * d.style[i]).normalized();
+      angle = std::max(angle, quat_angle_between(m.rotations[i], back));
+      if (j == 0) {
+        const Vec3 basic_root =
+            keys.size() < 2 ? keys.front().translation
+                            : basic_translation(keys[k].translation, keys[k + 1].translation, s);
+        root = std::max(root, (m.root_positions[f] - (basic_root + d.root_style[f])).norm());
+      }
+    }
   return {angle, root};
 }
 
@@ -226,10 +267,13 @@ Status decompose_performer(PerformerAnalysis& p) {
   auto d = decompose(p.motion, p.map, boundaries);
   if (!d) return Error{p.name, 0, d.error().what()};
   p.decomposition = std::move(d.value());
+  return Ok{};
+}
+
+void check_reconstruction(PerformerAnalysis& p) {
   const auto [angle, root] = reconstruction_error(p.motion, p.decomposition);
   p.max_reconstruction_error_rad = angle;
   p.max_root_reconstruction_error = root;
-  return Ok{};
 }
 
 }  // namespace
@@ -293,14 +337,15 @@ Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions&
   a.reference = o.reference;
   StageClock clock(a.timings, o.progress);
 
-  auto prepared = prepare(inputs, o);
+  const int threads = worker_count(o.threads, inputs);
+  auto prepared = prepare(inputs, o, threads);
   if (!prepared) return prepared.error();
   a.performers = std::move(prepared.value());
   a.fps = a.performers[o.reference].motion.fps();
   clock.lap("prepare", 0.15);
 
   const std::vector<BodyPart> effectors = alignment_effectors(o);
-  Status velocities = for_each_index(k_count, o.threads, [&](int k) -> Status {
+  Status velocities = for_each_index(k_count, threads, [&](int k) -> Status {
     PerformerAnalysis& p = a.performers[k];
     if (Status s = validate_effectors(p.motion, p.map, effectors, o.velocity); !s)
       return Error{p.name, 0, s.error().what()};
@@ -314,7 +359,7 @@ Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions&
   std::vector<std::vector<DtwStep>> paths(k_count);
   const auto& ref = a.performers[o.reference].velocities;
   const int dims = 3 * static_cast<int>(effectors.size());
-  Status aligned = for_each_index(k_count, o.threads, [&](int k) -> Status {
+  Status aligned = for_each_index(k_count, threads, [&](int k) -> Status {
     if (k == o.reference) return Ok{};
     auto r = dtw_align(feature_view(ref.features, dims),
                        feature_view(a.performers[k].velocities.features, dims), o.dtw);
@@ -326,10 +371,9 @@ Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions&
   if (!aligned) return aligned.error();
   for (int k = 0; k < k_count; ++k)
     if (a.alignments[k].touched_band_edge)
-      a.warnings.push_back(a.performers[k].name +
-                           ": the alignment path touches the edge of its DTW band (band " +
-                           std::to_string(a.alignments[k].band) +
-                           " frames); the alignment may not be optimal");
+      a.warnings.push_back(
+          a.performers[k].name + ": the alignment path touches the edge of its DTW band (band " +
+          std::to_string(a.alignments[k].band) + " frames); the alignment may not be optimal");
   clock.lap("dtw", 0.7);
 
   a.timeline = merge_paths(paths, o.reference, a.performers[o.reference].motion.frame_count);
@@ -342,14 +386,12 @@ Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions&
   // List 0: the whole body; then, in per-part mode, one per limb. Independent of each other.
   const int lists = o.per_part ? 1 + static_cast<int>(kLimbParts.size()) : 1;
   std::vector<TimelineSegmentation> segmentations(static_cast<size_t>(lists));
-  Status segmented = for_each_index(lists, o.threads, [&](int list) -> Status {
-    auto seg =
-        list == 0
-            ? segment_timeline(a.timeline, speeds, effectors, frame_counts, o, a.fps)
-            : segment_timeline(
-                  a.timeline,
-                  performer_speeds(a.performers, {kLimbParts[list - 1]}, o.velocity),
-                  {kLimbParts[list - 1]}, frame_counts, o, a.fps);
+  Status segmented = for_each_index(lists, threads, [&](int list) -> Status {
+    auto seg = list == 0 ? segment_timeline(a.timeline, speeds, effectors, frame_counts, o, a.fps)
+                         : segment_timeline(
+                               a.timeline,
+                               performer_speeds(a.performers, {kLimbParts[list - 1]}, o.velocity),
+                               {kLimbParts[list - 1]}, frame_counts, o, a.fps);
     if (!seg) return seg.error();
     segmentations[list] = std::move(seg.value());
     return Ok{};
@@ -372,9 +414,13 @@ Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions&
   a.baseline = segment_by_speed_minima(a.performers[o.reference].velocities.speed, o.baseline);
   clock.lap("baseline", 0.87);
 
-  Status decomposed = for_each_index(
-      k_count, o.threads, [&](int k) { return decompose_performer(a.performers[k]); });
+  Status decomposed =
+      for_each_index(k_count, threads, [&](int k) { return decompose_performer(a.performers[k]); });
   if (!decomposed) return decomposed.error();
+  for_each_index(k_count, threads, [&](int k) -> Status {
+    check_reconstruction(a.performers[k]);
+    return Ok{};
+  });
   for (const PerformerAnalysis& p : a.performers)
     a.max_reconstruction_error_rad =
         std::max(a.max_reconstruction_error_rad, p.max_reconstruction_error_rad);

@@ -54,6 +54,10 @@ inline MixtureOptions default_analysis_mixture() {
 // 1 when finished), on analyze()'s thread. For progress bars; it must not throw.
 using AnalysisProgress = std::function<void(double done)>;
 
+// The automatic AnalysisOptions::threads uses every core from this many frames x joints in one
+// performer (about 100 s of a 43-joint capture at 120 Hz).
+inline constexpr long long kParallelJointFrames = 500000;
+
 struct AnalysisOptions {
   int reference = 0;          // index of the reference performer
   std::vector<int> mirrored;  // performers mirrored left/right before anything else
@@ -76,9 +80,11 @@ struct AnalysisOptions {
   double placement_window_s = 0.5;  // start placement window for floor alignment
   AnalysisProgress progress;        // optional; not part of the analysis's result
   // Worker threads for the independent work of a stage (per performer: prepare, velocities, the
-  // DTW against the reference, decomposition; per boundary list: segmentation, and the baseline
-  // beside it): 0 = std::thread::hardware_concurrency(), 1 = all on the calling thread. The
-  // result is bit for bit the same for every value; it is not part of the analysis's settings.
+  // DTW against the reference, decomposition; per boundary list: segmentation), the calling
+  // thread included. 0 = automatic: std::thread::hardware_concurrency() when some performer has
+  // at least kParallelJointFrames joint-frames, else 1 (on shorter input, starting threads costs
+  // more than it saves, most of all on a busy machine). The result is bit for bit the same for
+  // every value; it is not part of the analysis's settings (sessions ignore it).
   int threads = 0;
 };
 

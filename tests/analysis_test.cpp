@@ -320,8 +320,7 @@ TEST(Analysis, ThreadedErrorsNameTheFirstFailingPerformer) {
   auto pair = generate_demo_pair();
   Motion broken = pair[1].motion;
   broken.rotations.pop_back();  // invalid: fewer rotations than frames x joints
-  const std::vector<NamedMotion> in = {
-      {"a", pair[0].motion}, {"b.bvh", broken}, {"c.bvh", broken}};
+  const std::vector<NamedMotion> in = {{"a", pair[0].motion}, {"b.bvh", broken}, {"c.bvh", broken}};
   for (int threads : {1, 3}) {
     AnalysisOptions o;
     o.threads = threads;
@@ -344,6 +343,25 @@ TEST(Analysis, ANarrowDtwBandIsReportedAsAWarning) {
   ASSERT_TRUE(automatic.ok());
   EXPECT_FALSE(automatic->alignments[1].touched_band_edge);
   EXPECT_TRUE(automatic->warnings.empty());
+}
+
+TEST(Analysis, ReconstructionErrorIsTheRecomposedMotionsExactly) {
+  // analyze() measures the error frame by frame without recompose()'s copy; it must be the same.
+  AnalysisOptions o;
+  o.per_part = true;
+  auto r = analyze(demo_inputs(), o);
+  ASSERT_TRUE(r.ok()) << r.error().what();
+  for (const PerformerAnalysis& p : r->performers) {
+    const Motion back = recompose(p.motion, p.decomposition);
+    double angle = 0.0, root = 0.0;
+    for (size_t i = 0; i < back.rotations.size(); ++i)
+      angle = std::max(angle, quat_angle_between(p.motion.rotations[i], back.rotations[i]));
+    for (int f = 0; f < back.frame_count; ++f)
+      root = std::max(root, (p.motion.root_positions[f] - back.root_positions[f]).norm());
+    EXPECT_EQ(p.max_reconstruction_error_rad, angle) << p.name;
+    EXPECT_EQ(p.max_root_reconstruction_error, root) << p.name;
+    EXPECT_GT(angle, 0.0) << p.name;  // rounding is there to see: the comparison is not vacuous
+  }
 }
 
 }  // namespace

@@ -26,20 +26,7 @@ else()
   message(FATAL_ERROR "unknown CASE ${CASE}")
 endif()
 
-execute_process(COMMAND "${KOSEI}" --headless --frames 2 --size 320x200 --script "${script}"
-                        --screenshot "${shot}"
-                RESULT_VARIABLE code OUTPUT_VARIABLE stdout ERROR_VARIABLE stderr)
-message("exit code ${code}\nstdout: ${stdout}\nstderr: ${stderr}")
-if(code EQUAL 0)
-  message(FATAL_ERROR "kosei exited 0 on a bad script (${CASE})")
-endif()
-string(FIND "${stderr}" "${expected_message}" at)
-if(at EQUAL -1)
-  message(FATAL_ERROR "stderr does not contain '${expected_message}'")
-endif()
-if(expect_shot AND NOT EXISTS "${shot}")
-  message(FATAL_ERROR "the screenshot was not written after the failing command")
-endif()
-if(NOT expect_shot AND EXISTS "${shot}")
-  message(FATAL_ERROR "a screenshot was written although the script did not parse")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/expect_failure.cmake)
+expect_failure(CASE ${CASE} MESSAGE "${expected_message}" SHOT "${shot}" EXPECT_SHOT ${expect_shot}
+               COMMAND "${KOSEI}" --headless --frames 2 --size 320x200 --script "${script}"
+                       --screenshot "${shot}")

@@ -13,6 +13,8 @@ option(KOSEI_BUILD_VIEWER "Build the OpenGL viewer and render library" ON)
 option(KOSEI_BUILD_TESTS "Build the test suite" ON)
 option(KOSEI_BUILD_BENCH "Build the Google Benchmark target `bench`" ON)
 option(KOSEI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# libFuzzer targets for the file readers (clang only; scripts/fuzz.sh builds and runs them).
+option(KOSEI_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 
 # Warnings are errors on the project's own targets only (dependencies are system headers).
 function(kosei_warnings target)
@@ -26,6 +28,16 @@ function(kosei_warnings target)
   endif()
 endfunction()
 
+if(KOSEI_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "KOSEI_BUILD_FUZZ needs clang (CXX=clang++)")
+  endif()
+  # Every library is instrumented for coverage-guided fuzzing and checked by the sanitizers.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 if(KOSEI_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -37,6 +49,9 @@ find_package(TinyGLTF REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(cli)
+if(KOSEI_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(KOSEI_BUILD_VIEWER)
   find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
   find_package(glfw3 3.3 REQUIRED)

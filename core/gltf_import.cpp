@@ -27,6 +27,9 @@ using tinygltf::Model;
 constexpr double kFallbackFps = 30.0;
 constexpr size_t kMaxValues = size_t{1} << 26;  // largest accessor we decode (values)
 constexpr int kMaxFrames = 10'000'000;
+// A non-uniform animation is resampled at kFallbackFps; more than this many frames per key time in
+// the file means implausible key times (a fuzzed or broken file), not an animation to allocate.
+constexpr double kMaxResampledPerKey = 256.0;
 constexpr double kScaleTolerance = 1e-5;
 
 enum class Path { Translation, Rotation, Scale };
@@ -493,6 +496,11 @@ Result<TimeBase> time_base(const std::vector<Track>& tracks, const std::string& 
   }
   const double steps = (last - first) * kFallbackFps;
   if (!(steps < kMaxFrames)) return Error{name, 0, "the animation is too long"};
+  if (steps > kMaxResampledPerKey * static_cast<double>(keys.size()))
+    return Error{name, 0,
+                 "the animation's " + std::to_string(keys.size()) + " key times span " +
+                     std::to_string(last - first) +
+                     " s unevenly: too sparse to resample at 30 fps (broken key times?)"};
   const int count = static_cast<int>(std::floor(steps + 1e-9)) + 1;
   for (int f = 0; f < count; ++f) tb.times.push_back(first + f / kFallbackFps);
   return tb;

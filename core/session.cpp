@@ -252,9 +252,11 @@ class Reader {
   const Json& object(const Json& j, const std::string& p,
                      std::initializer_list<const char*> allowed) const {
     if (!j.is_object()) fail(p, where(p) + " must be an object");
-    for (const auto& [key, value] : j.items())
+    for (const auto& item : j.items()) {
+      const std::string& key = item.key();
       if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }))
         fail(p + "/" + key, "unknown key '" + key + "' in " + where(p));
+    }
     return j;
   }
   const Json& member(const Json& j, const std::string& p, const char* key) const {

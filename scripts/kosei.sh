@@ -14,6 +14,7 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libglm-dev libtinygltf-dev libstb-dev
   libglfw3-dev libimgui-dev libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0
   libgtest-dev libbenchmark-dev
+  clang libclang-rt-14-dev  # the fuzz targets (scripts/fuzz.sh, ctest fuzz_readers)
 )
 # Node.js runs the glTF validator the tests use. These count as present when the commands are:
 # NodeSource's nodejs package bundles npm and conflicts with Debian's npm package.

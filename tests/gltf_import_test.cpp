@@ -475,6 +475,18 @@ TEST(GltfImport, StepHoldsEachKeyAndNonUniformKeysResampleAt30Hz) {
   }
 }
 
+// Found by fuzz/fuzz_gltf: three uneven key times spanning a day would be resampled into 2.6
+// million frames (gigabytes); such key times are refused before anything is allocated.
+TEST(GltfImport, RefusesKeyTimesTooSparseToResample) {
+  Doc d;
+  const int a = d.node("a");
+  d.channel(a, "translation", {0.0f, 1.0f, 86400.0f}, {0, 0, 0, 1, 0, 0, 2, 0, 0});
+  const auto m = d.parse();
+  ASSERT_FALSE(m.ok());
+  EXPECT_NE(m.error().what().find("too sparse to resample"), std::string::npos)
+      << m.error().what();
+}
+
 // Hermite interpolation with the exact derivatives reproduces a cubic: x(t) = t^3.
 TEST(GltfImport, SamplesCubicSplinesWithTheirTangents) {
   Doc d;

@@ -197,11 +197,11 @@ Result<TimelineSegmentation> segment_timeline(const Timeline& timeline,
                                               const std::vector<std::vector<double>>& speeds,
                                               std::vector<BodyPart> effectors,
                                               const std::vector<int>& frame_counts,
-                                              const AnalysisOptions& o, double fps) {
+                                              const AnalysisOptions& o, double fps, int threads) {
   TimelineSegmentation seg;
   seg.effectors = std::move(effectors);
   seg.speed_curve = timeline_speed(timeline, speeds);
-  auto mixture = fit_gaussian_mixture(seg.speed_curve, scaled_mixture(o.mixture, fps));
+  auto mixture = fit_gaussian_mixture(seg.speed_curve, scaled_mixture(o.mixture, fps), threads);
   if (!mixture) return mixture.error();
   seg.mixture = std::move(mixture.value());
   seg.boundaries = segment_by_mixture(seg.mixture, o.segmentation);
@@ -386,12 +386,15 @@ Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions&
   // List 0: the whole body; then, in per-part mode, one per limb. Independent of each other.
   const int lists = o.per_part ? 1 + static_cast<int>(kLimbParts.size()) : 1;
   std::vector<TimelineSegmentation> segmentations(static_cast<size_t>(lists));
+  // Threads left over from the lists fit the windows of a long curve.
+  const int window_threads = std::max(1, threads / lists);
   Status segmented = for_each_index(lists, threads, [&](int list) -> Status {
-    auto seg = list == 0 ? segment_timeline(a.timeline, speeds, effectors, frame_counts, o, a.fps)
+    auto seg = list == 0 ? segment_timeline(a.timeline, speeds, effectors, frame_counts, o, a.fps,
+                                            window_threads)
                          : segment_timeline(
                                a.timeline,
                                performer_speeds(a.performers, {kLimbParts[list - 1]}, o.velocity),
-                               {kLimbParts[list - 1]}, frame_counts, o, a.fps);
+                               {kLimbParts[list - 1]}, frame_counts, o, a.fps, window_threads);
     if (!seg) return seg.error();
     segmentations[list] = std::move(seg.value());
     return Ok{};

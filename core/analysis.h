@@ -10,7 +10,9 @@
 //  2. velocities: body-centred end-effector velocities, normalised per performer;
 //  3. align: DTW of every performer against the reference;
 //  4. timeline: the warping paths merged into one common timeline (for K = 2 exactly the path);
-//  5. segment: the summed speed along the timeline, a Gaussian mixture fitted by EM, boundaries
+//  5. segment: the summed speed along the timeline, a Gaussian mixture fitted by EM (on a
+//     timeline longer than MixtureOptions::window_length, 2048 steps by default, in overlapping
+//     windows fitted independently and merged, see fit_gaussian_mixture()), boundaries
 //     where neighbouring Gaussians meet, mapped back to every performer's frames (per body part
 //     too, in per-part mode); the speed-minima baseline on the reference for comparison;
 //  6. decompose: basic motion and style of every performer at its own stop times.
@@ -80,7 +82,8 @@ struct AnalysisOptions {
   double placement_window_s = 0.5;  // start placement window for floor alignment
   AnalysisProgress progress;        // optional; not part of the analysis's result
   // Worker threads for the independent work of a stage (per performer: prepare, velocities, the
-  // DTW against the reference, decomposition; per boundary list: segmentation), the calling
+  // DTW against the reference, decomposition; per boundary list: segmentation, and the
+  // windows of a long timeline's mixture with the threads left over by the lists), the calling
   // thread included. 0 = automatic: std::thread::hardware_concurrency() when some performer has
   // at least kParallelJointFrames joint-frames, else 1 (on shorter input, starting threads costs
   // more than it saves, most of all on a busy machine). The result is bit for bit the same for

@@ -1,10 +1,13 @@
 #include "core/gaussian_mixture.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <numeric>
 #include <string>
+#include <thread>
 
 namespace kosei {
 namespace {
@@ -509,6 +512,8 @@ std::string validate(std::span<const double> curve, const MixtureOptions& o) {
     return "Gaussian mixture: floor_percentile must lie in [0, 1]";
   if (!(o.sample_size >= 0.0) || o.patience < 1)
     return "Gaussian mixture: sample_size must be >= 0 and patience >= 1";
+  if (o.window_length != 0 && o.window_length < 64)
+    return "Gaussian mixture: window_length must be 0 or >= 64";
   return {};
 }
 
@@ -528,11 +533,8 @@ int automatic_max_components(const MixtureOptions& o, int peak_count, int length
   return std::max(1, std::min({peak_count + 3, by_width, 100}));
 }
 
-}  // namespace
-
-Result<GaussianMixture> fit_gaussian_mixture(std::span<const double> curve,
-                                             const MixtureOptions& options) {
-  if (auto e = validate(curve, options); !e.empty()) return Error{{}, 0, e};
+// fit_gaussian_mixture() of the whole curve, after validation.
+GaussianMixture fit_whole(std::span<const double> curve, const MixtureOptions& options) {
   const Samples data = weighted_samples(curve, options);
   if (!(data.mass > 0.0)) {
     GaussianMixture empty;
@@ -568,6 +570,114 @@ Result<GaussianMixture> fit_gaussian_mixture(std::span<const double> curve,
   GaussianMixture m = to_mixture(refine(data, std::move(best), options), data);
   m.candidates = std::move(candidates);
   return m;
+}
+
+// The windows of a windowed fit: start[i] of each window of `length` samples, and cut[i], the
+// first sample owned by window i (cut[0] = 0, cut[n] = L).
+struct WindowPlan {
+  int length = 0;
+  std::vector<int> start;
+  std::vector<int> cut;
+};
+
+WindowPlan plan_windows(std::span<const double> curve, const MixtureOptions& o) {
+  const int total = static_cast<int>(curve.size());
+  WindowPlan plan;
+  plan.length = o.window_length;
+  const int overlap = o.window_length / 4;
+  const int n = (total - overlap + (o.window_length - overlap) - 1) / (o.window_length - overlap);
+  const double step = static_cast<double>(total - o.window_length) / (n - 1);
+  for (int i = 0; i < n; ++i) plan.start.push_back(static_cast<int>(std::lround(i * step)));
+  plan.start.back() = total - o.window_length;
+  std::vector<double> clamped(curve.begin(), curve.end());
+  for (double& v : clamped) v = std::max(v, 0.0);
+  const std::vector<double> xs = smooth_gaussian(clamped, std::max(o.init_smoothing, o.sigma_min));
+  plan.cut.push_back(0);
+  for (int i = 0; i + 1 < n; ++i) {
+    const int first = plan.start[i + 1];
+    const int last = plan.start[i] + o.window_length;  // overlap is [first, last)
+    const int quarter = (last - first) / 4;
+    const int lo = first + quarter;
+    const int hi = last - quarter;  // exclusive
+    plan.cut.push_back(
+        static_cast<int>(std::min_element(xs.begin() + lo, xs.begin() + hi) - xs.begin()));
+  }
+  plan.cut.push_back(total);
+  return plan;
+}
+
+// Runs task(i) for i in [0, count) on up to `threads` threads (the calling thread one of them);
+// an exception of a task is rethrown on the calling thread, the lowest index's.
+template <typename Task>
+void run_indexed(int count, int threads, const Task& task) {
+  const int workers = std::clamp(threads, 1, std::max(count, 1));
+  std::vector<std::exception_ptr> thrown(static_cast<std::size_t>(count));
+  std::atomic<int> next{0};
+  auto work = [&] {
+    for (int i = next++; i < count; i = next++) {
+      try {
+        task(i);
+      } catch (...) {
+        thrown[i] = std::current_exception();
+      }
+    }
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (int w = 1; w < workers; ++w) pool.emplace_back(work);
+    work();
+  }
+  for (const std::exception_ptr& e : thrown)
+    if (e) std::rethrow_exception(e);
+}
+
+// The windowed fit described at fit_gaussian_mixture().
+GaussianMixture fit_windowed(std::span<const double> curve, const MixtureOptions& options,
+                             int threads) {
+  const WindowPlan plan = plan_windows(curve, options);
+  const int n = static_cast<int>(plan.start.size());
+  std::vector<GaussianMixture> fits(static_cast<std::size_t>(n));
+  run_indexed(n, threads, [&](int i) {
+    fits[i] = fit_whole(curve.subspan(static_cast<std::size_t>(plan.start[i]),
+                                      static_cast<std::size_t>(plan.length)),
+                        options);
+  });
+  GaussianMixture m;
+  m.length = static_cast<int>(curve.size());
+  for (double v : curve) m.mass += std::max(v, 0.0);
+  double floor_sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const GaussianMixture& f = fits[i];
+    for (GaussianComponent c : f.components) {
+      c.centre += plan.start[i];
+      if (!(c.centre >= plan.cut[i] && c.centre < plan.cut[i + 1])) continue;
+      c.weight = m.mass > 0.0 ? c.amplitude * c.sigma / (kInvSqrt2Pi * m.mass) : 0.0;
+      m.components.push_back(c);
+    }
+    floor_sum += f.background_level * (plan.cut[i + 1] - plan.cut[i]);
+    m.log_likelihood += f.log_likelihood;
+    m.bic += f.bic;
+    m.iterations += f.iterations;
+    m.converged = m.converged && f.converged;
+  }
+  std::stable_sort(
+      m.components.begin(), m.components.end(),
+      [](const GaussianComponent& a, const GaussianComponent& b) { return a.centre < b.centre; });
+  m.background_level = floor_sum / m.length;
+  m.background_weight = m.mass > 0.0 ? floor_sum / m.mass : 0.0;
+  return m;
+}
+
+}  // namespace
+
+Result<GaussianMixture> fit_gaussian_mixture(std::span<const double> curve,
+                                             const MixtureOptions& options, int threads) {
+  if (auto e = validate(curve, options); !e.empty()) return Error{{}, 0, e};
+  const bool windowed = options.components == 0 && options.window_length > 0 &&
+                        static_cast<int>(curve.size()) > options.window_length;
+  if (!windowed) return fit_whole(curve, options);
+  if (threads <= 0) threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  return fit_windowed(curve, options, threads);
 }
 
 double component_value(const GaussianComponent& c, double t) {

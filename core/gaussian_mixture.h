@@ -65,6 +65,13 @@ struct MixtureOptions {
   double sample_size = 0.0;
   // The automatic choice stops after this many K in a row without a better BIC.
   int patience = 3;
+  // Automatic K on a curve longer than this many samples is fitted in overlapping windows (see
+  // fit_gaussian_mixture()); 0 = never. The default, 2048 samples (17 s at 120 Hz, ~20 movements),
+  // keeps takes of up to about 14 s on the whole-curve fit (the 10 s salsa pair: 1,431 steps),
+  // keeps each window's search well below the component cap, and leaves every cut at least
+  // 128 samples (3 default sigma_max) inside both windows; the cost of a windowed fit grows
+  // with L * window_length. Requires 0 or >= 64.
+  int window_length = 2048;
 };
 
 // One K tried by the automatic choice.
@@ -108,8 +115,24 @@ struct GaussianMixture {
 // samples, recovers the true K of synthetic sums of bumps and keeps it under added noise.
 // A zero curve gives no components. Errors: empty or non-finite curve, invalid options, more
 // components than samples.
+//
+// Windowed fit (automatic K and L > window_length > 0; otherwise the whole curve is fitted as
+// above, bit for bit as without windows): one BIC choice over a long curve stops at the
+// component cap, and its cost grows with K * L. The curve is split into n = ceil((L - O) / (W - O))
+// windows of W = window_length samples, O = W / 4, starting evenly at round(i (L - W) / (n - 1))
+// (so neighbours overlap by at least O). Between window i and i+1 a cut is placed at the lowest
+// sample of the curve smoothed by max(init_smoothing, sigma_min) within the middle half of their
+// overlap (ties: the first), i.e. in a pause rather than inside a movement, at least O / 4 from
+// either window's end. Every window is fitted independently as above (its own floor, BIC and
+// max_components), and keeps the components whose centre c lies in [cut before, cut after),
+// so each bump is kept once. The merged mixture holds them sorted by centre with their
+// amplitudes and sigmas, weights A sigma sqrt(2 pi) / W (of the whole curve's mass), a floor b
+// averaging the windows' floors over their cut intervals; log_likelihood, bic and iterations
+// are the sums over the windows, converged their conjunction, candidates empty.
+// `threads` (0 = std::thread::hardware_concurrency()) fits windows in parallel; the result does
+// not depend on it.
 Result<GaussianMixture> fit_gaussian_mixture(std::span<const double> curve,
-                                             const MixtureOptions& options = {});
+                                             const MixtureOptions& options = {}, int threads = 1);
 
 // A exp(-(t - c)^2 / (2 sigma^2)).
 double component_value(const GaussianComponent& component, double t);

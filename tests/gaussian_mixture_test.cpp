@@ -36,6 +36,37 @@ std::vector<double> with_noise(std::vector<double> x, double sd, unsigned seed) 
   return x;
 }
 
+// ~200 well separated bumps on 20,050 samples (13 windows of the default 2048): centres 100
+// apart give or take 15, sigma 6..14, amplitude 0.5..1.5.
+std::vector<Bump> long_bumps(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-15.0, 15.0), sigma(6.0, 14.0), height(0.5, 1.5);
+  std::vector<Bump> bumps;
+  for (int k = 0; k < 200; ++k) {
+    const double c = 50.0 + 100.0 * k + jitter(rng);
+    const double s = sigma(rng);
+    bumps.push_back({c, s, height(rng)});
+  }
+  return bumps;
+}
+constexpr int kLongLength = 20050;
+
+void expect_same_mixture(const GaussianMixture& a, const GaussianMixture& b) {
+  ASSERT_EQ(a.components.size(), b.components.size());
+  for (std::size_t k = 0; k < a.components.size(); ++k) {
+    EXPECT_EQ(a.components[k].centre, b.components[k].centre) << "component " << k;
+    EXPECT_EQ(a.components[k].sigma, b.components[k].sigma) << "component " << k;
+    EXPECT_EQ(a.components[k].weight, b.components[k].weight) << "component " << k;
+    EXPECT_EQ(a.components[k].amplitude, b.components[k].amplitude) << "component " << k;
+  }
+  EXPECT_EQ(a.background_weight, b.background_weight);
+  EXPECT_EQ(a.background_level, b.background_level);
+  EXPECT_EQ(a.log_likelihood, b.log_likelihood);
+  EXPECT_EQ(a.bic, b.bic);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.candidates.size(), b.candidates.size());
+}
+
 GaussianMixture fit(const std::vector<double>& x, const MixtureOptions& o = {}) {
   Result<GaussianMixture> r = fit_gaussian_mixture(x, o);
   EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().what());
@@ -254,6 +285,61 @@ TEST(GaussianMixture, SmoothingKeepsConstantsAndIsNormalised) {
   // Edge-clamped: a step at the end is not pulled towards zero.
   const std::vector<double> ramp = smooth_gaussian(std::vector<double>{4.0, 4.0, 4.0, 0.0}, 1.0);
   EXPECT_GT(ramp[0], 3.9);
+}
+
+TEST(GaussianMixture, WindowedFitRecoversEveryBumpOnce) {
+  const std::vector<Bump> bumps = long_bumps(5);
+  // Noise-free bumps of near-equal height make the BIC of small K uneven (a poor EM optimum at
+  // one K), which a patience of 3 can stop at inside a window; a longer patience isolates the
+  // seams, which are what this test is about.
+  MixtureOptions o;
+  o.patience = 8;
+  const GaussianMixture m = fit(bump_curve(bumps, kLongLength), o);
+  EXPECT_EQ(m.length, kLongLength);
+  EXPECT_TRUE(m.candidates.empty());  // the windowed path ran
+  // One component per bump, none duplicated or lost at the window seams, in order.
+  expect_recovered(m, bumps, 0.5, 0.05);
+  double weights = m.background_weight;
+  for (const GaussianComponent& c : m.components) weights += c.weight;
+  EXPECT_NEAR(weights, 1.0, 1e-3);
+  EXPECT_TRUE(all_finite(m));
+}
+
+TEST(GaussianMixture, CurveNoLongerThanTheWindowIsFittedWhole) {
+  const std::vector<double> x = with_noise(bump_curve(kBumps, kLength), 0.03, 7);
+  MixtureOptions whole;
+  whole.window_length = 0;
+  const GaussianMixture reference = fit(x, whole);
+  EXPECT_FALSE(reference.candidates.empty());
+  expect_same_mixture(fit(x), reference);  // default window: 2048 > 700
+  MixtureOptions exact;
+  exact.window_length = kLength;
+  expect_same_mixture(fit(x, exact), reference);
+  MixtureOptions shorter;
+  shorter.window_length = kLength - 1;
+  EXPECT_TRUE(fit(x, shorter).candidates.empty());  // one sample more than the window: windowed
+}
+
+TEST(GaussianMixture, WindowedFitDoesNotDependOnTheThreadCount) {
+  const std::vector<double> x = with_noise(bump_curve(long_bumps(9), kLongLength), 0.02, 3);
+  MixtureOptions o;
+  o.window_length = 1024;
+  Result<GaussianMixture> one = fit_gaussian_mixture(x, o, 1);
+  ASSERT_TRUE(one.ok());
+  EXPECT_TRUE(one.value().candidates.empty());
+  for (int threads : {2, 3, 0}) {
+    Result<GaussianMixture> many = fit_gaussian_mixture(x, o, threads);
+    ASSERT_TRUE(many.ok());
+    expect_same_mixture(many.value(), one.value());
+  }
+}
+
+TEST(GaussianMixture, RefusesATooShortWindow) {
+  MixtureOptions o;
+  o.window_length = 63;
+  EXPECT_FALSE(fit_gaussian_mixture(bump_curve(kBumps, kLength), o).ok());
+  o.window_length = 64;
+  EXPECT_TRUE(fit_gaussian_mixture(bump_curve(kBumps, kLength), o).ok());
 }
 
 }  // namespace

@@ -483,8 +483,7 @@ TEST(GltfImport, RefusesKeyTimesTooSparseToResample) {
   d.channel(a, "translation", {0.0f, 1.0f, 86400.0f}, {0, 0, 0, 1, 0, 0, 2, 0, 0});
   const auto m = d.parse();
   ASSERT_FALSE(m.ok());
-  EXPECT_NE(m.error().what().find("too sparse to resample"), std::string::npos)
-      << m.error().what();
+  EXPECT_NE(m.error().what().find("too sparse to resample"), std::string::npos) << m.error().what();
 }
 
 // Hermite interpolation with the exact derivatives reproduces a cubic: x(t) = t^3.

@@ -296,5 +296,35 @@ TEST(Segmentation, PathFramesInterpolate) {
   EXPECT_EQ(frames[2].i, 3.0);
 }
 
+// A long curve (~200 bumps on 20,050 samples, so 13 windows of the default 2048) is cut where
+// the true curve is lowest between neighbouring bumps, once per gap, seams included.
+TEST(SegmentByMixture, WindowedFitCutsAtTheMinimaBetweenBumps) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> jitter(-15.0, 15.0), sigma(6.0, 14.0), height(0.5, 1.5);
+  constexpr int kLength = 20050;
+  std::vector<GaussianComponent> bumps;
+  for (int k = 0; k < 200; ++k) {
+    const double c = 50.0 + 100.0 * k + jitter(rng);
+    const double s = sigma(rng);
+    bumps.push_back(component(c, s, height(rng)));
+  }
+  std::vector<double> x(kLength, 0.0);
+  for (const GaussianComponent& b : bumps)
+    for (int t = 0; t < kLength; ++t) x[t] += component_value(b, t);
+  Result<GaussianMixture> m = fit_gaussian_mixture(x);
+  ASSERT_TRUE(m.ok());
+  EXPECT_TRUE(m.value().candidates.empty());  // the windowed path ran
+  const SegmentBoundaries s = segment_by_mixture(m.value());
+  ASSERT_EQ(s.segment_count(), 200);
+  EXPECT_EQ(s.index.front(), 0);
+  EXPECT_EQ(s.index.back(), kLength - 1);
+  for (std::size_t k = 0; k + 1 < bumps.size(); ++k) {
+    const auto first = x.begin() + static_cast<long>(std::ceil(bumps[k].centre));
+    const auto last = x.begin() + static_cast<long>(std::floor(bumps[k + 1].centre));
+    const double minimum = static_cast<double>(std::min_element(first, last) - x.begin());
+    EXPECT_NEAR(s.position[k + 1], minimum, 3.0) << "gap " << k;
+  }
+}
+
 }  // namespace
 }  // namespace kosei

@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 
@@ -23,7 +25,9 @@ long autosave_pid(const fs::path& file) {
   const std::string name = file.filename().string();
   if (name.rfind(kPrefix, 0) != 0 || file.extension() != ".json") return 0;
   const std::string digits = file.stem().string().substr(std::char_traits<char>::length(kPrefix));
-  if (digits.empty() || !std::all_of(digits.begin(), digits.end(), ::isdigit)) return 0;
+  if (digits.empty() || !std::all_of(digits.begin(), digits.end(),
+                                     [](unsigned char c) { return std::isdigit(c) != 0; }))
+    return 0;
   return std::strtol(digits.c_str(), nullptr, 10);
 }
 

@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace kosei::testing {
@@ -50,7 +51,8 @@ struct XmlElement {
 
 class XmlParser {
  public:
-  explicit XmlParser(const std::string& text) : s_(text) {}
+  // Keeps its own copy of `text` (callers may pass a temporary).
+  explicit XmlParser(std::string text) : s_(std::move(text)) {}
 
   // The root element, or nullopt with error() describing the first problem.
   std::optional<XmlElement> parse() {
@@ -188,7 +190,7 @@ class XmlParser {
     }
   }
 
-  const std::string& s_;
+  const std::string s_;
   size_t i_ = 0;
   std::string error_;
 };

@@ -450,6 +450,56 @@ std::int64_t initial_automatic_band(int longest) {
   return std::clamp<std::int64_t>(tenth, 64, 4096);
 }
 
+// Inputs from this many frames (about 68 s at 120 Hz) get their first band from a coarse
+// alignment; shorter ones start at 10%, which costs less than the estimate would save.
+constexpr int kLongInput = 8192;
+
+// Frames of the coarse sequences that estimate the first band of long inputs.
+constexpr int kCoarseFrames = 1024;
+
+// `v` shortened to ceil(frames / factor) frames, each the mean of `factor` consecutive frames
+// (the last of fewer).
+std::vector<double> block_means(const FeatureView& v, int factor) {
+  const int blocks = (v.frames + factor - 1) / factor;
+  std::vector<double> out(static_cast<std::size_t>(blocks) * v.dims, 0.0);
+  for (int k = 0; k < blocks; ++k) {
+    const int first = k * factor;
+    const int last = std::min(v.frames, first + factor);
+    double* o = out.data() + static_cast<std::ptrdiff_t>(k) * v.dims;
+    for (int f = first; f < last; ++f)
+      for (int d = 0; d < v.dims; ++d) o[d] += v.frame(f)[d];
+    for (int d = 0; d < v.dims; ++d) o[d] /= (last - first);
+  }
+  return out;
+}
+
+// The first band of the automatic choice for inputs longer than kLongInput frames: how far the
+// exact alignment of the block means (kCoarseFrames per sequence at most) strays from the
+// normalised diagonal, in frames of the longer input, plus a margin of four blocks and 64 frames
+// for where the path runs inside a block. The coarse path only places the band: the pass over the
+// band is exact and the band still widens when its path touches the edge.
+std::int64_t coarse_band(const FeatureView& a, const FeatureView& b, const DtwOptions& options) {
+  const int longest = std::max(a.frames, b.frames);
+  const int factor = (longest + kCoarseFrames - 1) / kCoarseFrames;
+  const std::vector<double> ca = block_means(a, factor);
+  const std::vector<double> cb = block_means(b, factor);
+  DtwOptions coarse = options;
+  coarse.band = 0;
+  auto r = dtw_align(feature_view(ca, a.dims), feature_view(cb, b.dims), coarse);
+  if (!r) return initial_automatic_band(longest);
+  // Block centres in frames of each input, and their normalised times.
+  const double ua = normalised_step(a.frames);
+  const double ub = normalised_step(b.frames);
+  double worst = 0.0;
+  for (const DtwStep& s : r->path) {
+    const double u = std::min(a.frames - 1.0, (s.i + 0.5) * factor - 0.5) * ua;
+    const double v = std::min(b.frames - 1.0, (s.j + 0.5) * factor - 0.5) * ub;
+    worst = std::max(worst, std::abs(u - v));
+  }
+  const double frames = worst * (longest - 1) + 4.0 * factor + 64.0;
+  return std::max<std::int64_t>(64, static_cast<std::int64_t>(std::ceil(frames)));
+}
+
 std::string too_large(const BandLayout& layout, std::size_t limit) {
   return "DTW: the band needs " + std::to_string(layout.byte_offset.back() >> 20) +
          " MiB of backpointers, more than the limit of " + std::to_string(limit >> 20) +
@@ -469,7 +519,9 @@ Result<DtwResult> dtw_align(const FeatureView& a, const FeatureView& b, const Dt
   const int m = b.frames;
   const bool automatic = options.band == -1;
   const int longest = std::max(n, m);
-  std::int64_t band = automatic ? initial_automatic_band(longest) : options.band;
+  std::int64_t band = !automatic              ? options.band
+                      : longest >= kLongInput ? coarse_band(a, b, options)
+                                              : initial_automatic_band(longest);
   DtwResult result;
   std::unique_ptr<std::uint8_t[]> bits;  // not zeroed: every byte is written by the pass
   for (;;) {

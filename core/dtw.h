@@ -86,9 +86,11 @@ struct DtwResult {
 // (0 <= alpha <= 1, beta >= 0 and finite, band >= -1).
 //
 // Ties between predecessors are broken deterministically: diagonal, then (k-1, l), then (k, l-1).
-// Automatic band: starts at ceil(0.1 * max(N, M)) frames, clamped to [64, 4096], and doubles
-// while the path touches the band edge, until the band covers the whole table (full DTW, exact)
-// or the next band would exceed max_backpointer_bytes (then touched_band_edge stays set).
+// Automatic band: starts at ceil(0.1 * max(N, M)) frames, clamped to [64, 4096]; from 8192 frames
+// instead at the largest distance from the normalised diagonal of the exact (full) alignment of
+// block means (at most 1024 per sequence, the same options), plus four blocks and 64 frames. It
+// doubles while the path touches the band edge, until the band covers the whole table (full DTW,
+// exact) or the next band would exceed max_backpointer_bytes (then touched_band_edge stays set).
 // Errors: invalid views, dims mismatch, non-finite or huge values, invalid options, or an explicit
 // band whose backpointers exceed max_backpointer_bytes.
 Result<DtwResult> dtw_align(const FeatureView& a, const FeatureView& b,

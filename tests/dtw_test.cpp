@@ -413,5 +413,24 @@ TEST(Dtw, AutomaticBandEqualsFullDtwOnRandomWalkWarps) {
   }
 }
 
+// Long inputs (from 8192 frames) start from a band placed by a coarse alignment of block means
+// instead of 10% of the length: one pass, far fewer cells, and still the exact optimum.
+TEST(Dtw, CoarselyPlacedBandOfLongInputsEqualsFullDtw) {
+  const int n = 8300, m = 9000;
+  const WarpPair p = warped_pair(n, m);
+  DtwOptions full;
+  full.band = 0;
+  const DtwResult exact = align(p.a, p.b, 3, full);
+  const DtwResult automatic = align(p.a, p.b, 3, DtwOptions{});
+  const double needed = band_needed(exact, n, m);
+  ASSERT_GT(needed, 500.0);  // the warp strays far from the diagonal
+  EXPECT_EQ(automatic.passes, 1);
+  EXPECT_FALSE(automatic.touched_band_edge);
+  EXPECT_GT(automatic.band, needed);
+  EXPECT_LT(automatic.band, needed + 1000.0);  // placed by the data, not 10% of the length
+  EXPECT_EQ(automatic.path, exact.path);
+  EXPECT_NEAR(automatic.cost, exact.cost, 1e-12 * exact.cost);
+}
+
 }  // namespace
 }  // namespace kosei

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One entry point for a fresh Debian machine:
 #   scripts/kosei.sh run    install missing Debian packages, build, open the viewer on the demo
-#   scripts/kosei.sh test   install missing Debian packages, build, run the whole test suite
+#   scripts/kosei.sh test   install missing Debian packages, build, run the whole test suite,
+#                           then build it again with ASan + UBSan and run it once more
 # Extra arguments after `run` are passed to the viewer (e.g. two BVH files).
 set -euo pipefail
 
@@ -46,6 +47,18 @@ configure_and_build() {
   cmake --build "$build" -j "$jobs"
 }
 
+# The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer (issue 7), in a
+# build of its own (optimised, so that it runs in minutes). The fuzz targets are sanitized builds
+# already and do not run twice. KOSEI_SANITIZE_TESTS=0 skips this pass (quick local runs).
+sanitized_tests() {
+  [ "${KOSEI_SANITIZE_TESTS:-1}" = 0 ] && return 0
+  local san="${KOSEI_SANITIZE_BUILD_DIR:-$build-sanitize}"
+  cmake -S "$here" -B "$san" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKOSEI_SANITIZE=ON \
+    -DKOSEI_BUILD_BENCH=OFF
+  cmake --build "$san" -j "$jobs"
+  UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir "$san" --output-on-failure -j "$jobs"
+}
+
 cmd="${1:-}"
 shift || true
 case "$cmd" in
@@ -59,6 +72,7 @@ case "$cmd" in
     install_test_tools
     configure_and_build
     ctest --test-dir "$build" --output-on-failure -j "$jobs"
+    sanitized_tests
     ;;
   *)
     echo "usage: scripts/kosei.sh run [FILES...] | test" >&2

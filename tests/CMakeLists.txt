@@ -31,8 +31,9 @@ endif()
 # Fuzzing (issue 7): the BVH and glTF readers under libFuzzer with ASan and UBSan for 60 s each,
 # seeded with ../shared/data, in a clang build of its own (scripts/fuzz.sh; long runs:
 # scripts/fuzz.sh 3600).
+# A sanitized build (scripts/kosei.sh test's second pass) does not fuzz again.
 find_program(KOSEI_CLANGXX clang++)
-if(KOSEI_CLANGXX)
+if(KOSEI_CLANGXX AND NOT KOSEI_SANITIZE)
   add_test(NAME fuzz_readers COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 60)
   set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 1200 ENVIRONMENT
     "KOSEI_FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz-build;KOSEI_SHARED_DATA_DIR=${PROJECT_SOURCE_DIR}/../shared/data")

@@ -10,6 +10,7 @@
 #include "core/floor_alignment.h"
 #include "core/link_normalisation.h"
 #include "core/mirror.h"
+#include "core/retarget.h"
 #include "core/timebase.h"
 
 namespace kosei {
@@ -137,9 +138,12 @@ Result<PerformerAnalysis> load_performer(NamedMotion& input, bool mirror, double
   return p;
 }
 
-// Stage 1: every performer mirrored, resampled, normalised and placed on the floor.
+// Stage 1: every performer mirrored, resampled, retargeted onto the reference skeleton when its
+// joints do not match it by name, normalised and placed on the floor. Retargeted performers are
+// reported in `warnings`.
 Result<std::vector<PerformerAnalysis>> prepare(std::vector<NamedMotion>& inputs,
-                                               const AnalysisOptions& o, int threads) {
+                                               const AnalysisOptions& o, int threads,
+                                               std::vector<std::string>& warnings) {
   const double fps = inputs[o.reference].motion.fps();
   const int count = static_cast<int>(inputs.size());
   std::vector<PerformerAnalysis> out(inputs.size());
@@ -153,14 +157,31 @@ Result<std::vector<PerformerAnalysis>> prepare(std::vector<NamedMotion>& inputs,
   const Skeleton reference =
       o.reference_skeleton ? *o.reference_skeleton : out[o.reference].motion.skeleton;
   const BodyMap reference_map = find_body_map(reference);
+  // "root 'hip', 43 joints": how a warning names a skeleton.
+  const auto describe_skeleton = [](const Skeleton& s) {
+    return "root '" + (s.names.empty() ? std::string() : s.names[0]) + "', " +
+           std::to_string(s.joint_count()) + " joints";
+  };
+  std::vector<std::string> retargeted(inputs.size());
   Status normalised = for_each_index(count, threads, [&](int k) -> Status {
     PerformerAnalysis& p = out[k];
+    if (!joints_match_by_name(p.motion.skeleton, reference)) {
+      auto r = retarget(p.motion, p.map, reference, reference_map);
+      if (!r) return Error{p.name, 0, r.error().what()};
+      retargeted[k] = p.name + ": retargeted from its own skeleton (" +
+                      describe_skeleton(p.motion.skeleton) + ") onto the reference skeleton (" +
+                      describe_skeleton(reference) + "), whose joint names differ";
+      p.motion = std::move(r.value());
+      p.map = reference_map;
+    }
     auto n = normalise_link_lengths(p.motion, p.map, reference, reference_map);
     if (!n) return Error{p.name, 0, n.error().what()};
     p.motion = std::move(n.value());
     return Ok{};
   });
   if (!normalised) return normalised.error();
+  for (std::string& w : retargeted)
+    if (!w.empty()) warnings.push_back(std::move(w));
   const FloorPlacement target =
       start_placement(out[o.reference].motion, out[o.reference].map, o.placement_window_s);
   for_each_index(count, threads, [&](int k) -> Status {
@@ -338,7 +359,7 @@ Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions&
   StageClock clock(a.timings, o.progress);
 
   const int threads = worker_count(o.threads, inputs);
-  auto prepared = prepare(inputs, o, threads);
+  auto prepared = prepare(inputs, o, threads, a.warnings);
   if (!prepared) return prepared.error();
   a.performers = std::move(prepared.value());
   a.fps = a.performers[o.reference].motion.fps();

@@ -254,7 +254,6 @@ TEST(Analysis, ReconstructionIsExactOnEverySharedFilePair) {
     auto x = load_bvh(files[i]);
     auto y = load_bvh(files[i + 1]);
     ASSERT_TRUE(x.ok() && y.ok());
-    if (x->skeleton.names != y->skeleton.names) continue;  // different skeletons: a later issue
     auto r = analyze({{files[i], *x}, {files[i + 1], *y}});
     ASSERT_TRUE(r.ok()) << files[i] << ": " << r.error().what();
     EXPECT_LE(r->max_reconstruction_error_rad, 1e-5) << files[i];

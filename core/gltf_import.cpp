@@ -154,20 +154,23 @@ class Reader {
       return fail(label + " has an unsupported component type " + std::to_string(a.componentType));
     if (a.count > kMaxValues / static_cast<size_t>(components))
       return fail(label + " is too large");
-    std::vector<double> out(a.count * components, 0.0);
+    // The declared count is checked against the bytes there are before anything is allocated.
+    std::string_view bytes;
+    const size_t element = component_size(a.componentType) * components;
+    size_t stride = element;
     if (a.bufferView >= 0) {
-      Result<std::string_view> bytes = view_bytes(a.bufferView);
-      if (!bytes.ok()) return bytes.error();
-      const size_t size = component_size(a.componentType);
-      const size_t element = size * components;
-      const size_t stride = model_.bufferViews[a.bufferView].byteStride
-                                ? model_.bufferViews[a.bufferView].byteStride
-                                : element;
-      const size_t room = a.byteOffset <= bytes->size() ? bytes->size() - a.byteOffset : 0;
+      Result<std::string_view> view = view_bytes(a.bufferView);
+      if (!view.ok()) return view.error();
+      bytes = *view;
+      if (model_.bufferViews[a.bufferView].byteStride)
+        stride = model_.bufferViews[a.bufferView].byteStride;
+      const size_t room = a.byteOffset <= bytes.size() ? bytes.size() - a.byteOffset : 0;
       if (a.count > 0 && (room < element || (room - element) / stride < a.count - 1))
         return fail(label + " does not fit its buffer view");
-      decode(*bytes, a.byteOffset, stride, a.componentType, a.normalized, out, components);
     }
+    std::vector<double> out(a.count * components, 0.0);
+    if (a.bufferView >= 0)
+      decode(bytes, a.byteOffset, stride, a.componentType, a.normalized, out, components);
     if (a.sparse.isSparse) {
       if (Status s = apply_sparse(a, label, out, components); !s.ok()) return s.error();
     }
@@ -621,6 +624,9 @@ Result<Model> load_model(std::string_view bytes, const std::string& name,
                          const std::string& base_dir) {
   if (bytes.size() >= std::numeric_limits<unsigned int>::max())
     return Error{name, 0, "file is too large"};
+  if (std::all_of(bytes.begin(), bytes.end(),
+                  [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }))
+    return Error{name, 0, "file is empty"};
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int,
                            const unsigned char*, int, void*) { return true; },

@@ -1,6 +1,8 @@
 #include "app/display_units.h"
 
-#include <cmath>
+#include <cstring>
+
+#include "core/length_unit.h"
 
 namespace kosei {
 
@@ -15,17 +17,10 @@ std::span<const LengthUnit> length_units() {
 }
 
 LengthUnit guess_length_unit(double height) {
-  if (!(height > 0.0) || !std::isfinite(height)) return kUnits[0];
-  LengthUnit best = kUnits[0];
-  double best_error = INFINITY;
-  for (const LengthUnit& unit : kUnits) {
-    const double error = std::abs(std::log(height * unit.metres_per_unit / 1.7));
-    if (error < best_error) {
-      best_error = error;
-      best = unit;
-    }
-  }
-  return best;
+  const FileLengthUnit guess = guess_file_length_unit(height);
+  for (const LengthUnit& unit : kUnits)
+    if (std::strcmp(unit.name, guess.name) == 0) return unit;
+  return kUnits[0];
 }
 
 }  // namespace kosei

@@ -1,5 +1,6 @@
 // kosei-cli blend: analyse the inputs, blend them with uniform ratios or a session's, write the
-// blend as BVH or glTF, and print a short JSON summary.
+// blend as BVH or glTF with its feet cleaned (foot_cleanup.h; --no-contact-cleanup turns it off),
+// and print a short JSON summary with foot sliding and floor penetration (contact_metrics.h).
 #include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -7,6 +8,7 @@
 
 #include "cli/analysis_args.h"
 #include "cli/commands.h"
+#include "core/blend_cleanup.h"
 #include "core/file_io.h"
 #include "core/motion_io.h"
 #include "core/session.h"
@@ -20,7 +22,7 @@ const std::string kUsage =
     std::string(
         "usage: kosei-cli blend A B [C ...] [analysis options] [--session S.json]\n"
         "                 [--stop-time R] [--stop-pose R] [--style R] [--style-gain G]\n"
-        "                 [--save-session S.json] -o OUT\n"
+        "                 [--save-session S.json] [--no-contact-cleanup] -o OUT\n"
         "  -o OUT                 the blend, .bvh, .glb or .gltf (never one of the inputs)\n"
         "  --stop-time R          performer A's ratio for every stop time (1 = A, 0 = B; for\n"
         "  --stop-pose R          three or more inputs the others share 1 - R equally);\n"
@@ -31,7 +33,10 @@ const std::string kUsage =
         "                         options and ratios given on the command line replace them\n"
         "                         (the session's ratios must fit the analysis unless all three\n"
         "                         are given)\n"
-        "  --save-session S.json  write the inputs, options and ratios used\n") +
+        "  --save-session S.json  write the inputs, options and ratios used\n"
+        "  --no-contact-cleanup   keep the blend's feet as blended (default: planted feet are\n"
+        "                         pinned during the contacts the performers make; the summary's\n"
+        "                         \"contacts\" reports foot sliding and floor penetration)\n") +
     kAnalysisUsage;
 
 // Checks that the ratio options given are numbers in range; false and `error` otherwise.
@@ -123,6 +128,41 @@ Result<BlendRatios> blend_ratios(const Args& args, const RatioShape& shape, cons
   return r;
 }
 
+// One motion's sliding and penetration.
+nlohmann::ordered_json metrics_json(const ContactMetrics& m) {
+  nlohmann::ordered_json j;
+  j["sliding_cm_per_s"] = m.sliding_cm_per_s;
+  j["left_sliding_cm_per_s"] = m.feet[0].cm_per_s;
+  j["right_sliding_cm_per_s"] = m.feet[1].cm_per_s;
+  j["contact_s"] = m.feet[0].contact_s + m.feet[1].contact_s;
+  j["penetration_max_cm"] = m.penetration_max_cm;
+  j["penetration_mean_cm"] = m.penetration_mean_cm;
+  j["penetration_share"] = m.penetration_share;
+  return j;
+}
+
+// The summary's "contacts": whether the output was cleaned, the metrics of every input (its own
+// contacts), of the raw and of the cleaned blend (the blend's contacts), the blend's contact
+// count per foot and the clean-up's time.
+nlohmann::ordered_json contacts_json(const Analysis& analysis, const BlendContactReport& report,
+                                     const CleanedBlend& cleaned, bool cleanup, double ms) {
+  nlohmann::ordered_json j;
+  j["cleanup"] = cleanup;
+  nlohmann::ordered_json inputs = nlohmann::ordered_json::array();
+  for (size_t k = 0; k < report.inputs.size(); ++k) {
+    nlohmann::ordered_json in = metrics_json(report.inputs[k]);
+    in["name"] = analysis.performers[k].name;
+    inputs.push_back(std::move(in));
+  }
+  j["inputs"] = std::move(inputs);
+  j["raw_blend"] = metrics_json(report.raw);
+  j["cleaned_blend"] = metrics_json(report.cleaned);
+  j["left_contacts"] = cleaned.contacts.feet[0].intervals.size();
+  j["right_contacts"] = cleaned.contacts.feet[1].intervals.size();
+  j["cleanup_ms"] = ms;
+  return j;
+}
+
 // True when `path` names one of `inputs` (empty entries are ignored).
 bool overwrites_input(const std::string& path, const std::vector<std::string>& inputs) {
   for (const std::string& in : inputs)
@@ -135,7 +175,7 @@ bool overwrites_input(const std::string& path, const std::vector<std::string>& i
 int run_blend(const std::vector<std::string>& raw) {
   ArgSpec spec{{"-o", "--session", "--stop-time", "--stop-pose", "--style", "--style-gain",
                 "--save-session"},
-               {}};
+               {"--no-contact-cleanup"}};
   add_analysis_args(spec);
   std::string error;
   auto args = parse_args(raw, spec, error);
@@ -184,25 +224,38 @@ int run_blend(const std::vector<std::string>& raw) {
   if (!ratios) return fail(ratios.error().what());
   if (std::string p = validate_ratios(*ratios, *shape); !p.empty()) return fail(p);
 
+  const bool cleanup = !args->has("--no-contact-cleanup") && (!session || session->contact_cleanup);
   const auto start = std::chrono::steady_clock::now();
-  auto motion = synthesise(*analysis, *ratios);
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  if (!motion) return fail(motion.error().what());
-  if (Status s = save_motion(*motion, *out, sources); !s) return fail(s.error().what());
+  auto synthesiser = Synthesiser::create(*analysis, *ratios);
+  const auto synthesised = std::chrono::steady_clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(synthesised - start).count();
+  if (!synthesiser) return fail(synthesiser.error().what());
+  auto contacts = performer_contacts(*analysis);
+  if (!contacts) return fail(contacts.error().what());
+  const auto cleanup_start = std::chrono::steady_clock::now();
+  auto cleaned = clean_blend(*analysis, *synthesiser, *contacts);
+  const double cleanup_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cleanup_start)
+          .count();
+  if (!cleaned) return fail(cleaned.error().what());
+  const Motion& motion = cleanup ? cleaned->motion : synthesiser->motion();
+  if (Status s = save_motion(motion, *out, sources); !s) return fail(s.error().what());
   if (!save_path.empty()) {
-    Session saved{files, *options, skeleton_path, *ratios};
+    Session saved{files, *options, skeleton_path, *ratios, cleanup};
     saved.options.reference_skeleton.reset();
     if (Status s = save_session(saved, save_path); !s) return fail(s.error().what());
   }
   nlohmann::ordered_json summary;
   summary["output"] = *out;
-  summary["frames"] = motion->frame_count;
-  summary["fps"] = motion->fps();
-  summary["duration_s"] = motion->duration();
+  summary["frames"] = motion.frame_count;
+  summary["fps"] = motion.fps();
+  summary["duration_s"] = motion.duration();
   summary["performers"] = shape->performers;
   summary["segments"] = shape->body_segments;
   summary["synthesis_ms"] = ms;
+  summary["contacts"] =
+      contacts_json(*analysis, blend_contact_report(*analysis, *synthesiser, *contacts, *cleaned),
+                    *cleaned, cleanup, cleanup_ms);
   std::cout << summary.dump(2) << "\n";
   return 0;
 }

@@ -412,11 +412,13 @@ Session read_session(const Reader& r, const Json& j, const fs::path& folder) {
     r.fail("/kosei_session", "unsupported session version " + version.dump() +
                                  " (this kosei reads version " + std::to_string(kSessionVersion) +
                                  ")");
-  r.object(j, "", {"kosei_session", "inputs", "analysis", "blend"});
+  r.object(j, "", {"kosei_session", "inputs", "analysis", "blend", "contact_cleanup"});
   Session s;
   read_inputs(r, r.member(j, "", "inputs"), folder, s);
   if (j.contains("analysis")) read_analysis(r, j["analysis"], folder, s);
   if (j.contains("blend")) s.ratios = read_blend(r, j["blend"], static_cast<int>(s.inputs.size()));
+  if (j.contains("contact_cleanup"))
+    s.contact_cleanup = r.boolean(j["contact_cleanup"], "/contact_cleanup");
   return s;
 }
 
@@ -447,6 +449,7 @@ std::string session_text(const Session& s, const std::string& session_path) {
   j["inputs"] = std::move(inputs);
   j["analysis"] = analysis_json(s, folder);
   if (s.ratios) j["blend"] = blend_json(*s.ratios);
+  j["contact_cleanup"] = s.contact_cleanup;
   return compact_number_arrays(j.dump(2)) + "\n";
 }
 

@@ -17,7 +17,8 @@
 //       "body": {"stop_time": [[1, 0], ...], "stop_pose": [[1, 0], ...], "style": [[1, 0], ...]},
 //       "limbs": {"left_hand": {...}, "right_hand": {...}, "left_foot": {...},
 //                 "right_foot": {...}}         (per-part mode only)
-//     }
+//     },
+//     "contact_cleanup": true                   (optional: true when absent)
 //   }
 // Ratios are one array of K weights (K = number of inputs) per boundary or segment, as in
 // blend_ratios.h. "segments" is "auto" or a number of Gaussians; "band" is -1 (automatic), 0
@@ -53,6 +54,7 @@ struct Session {
   AnalysisOptions options;
   std::string reference_skeleton_path;  // empty: the reference performer's own skeleton
   std::optional<BlendRatios> ratios;    // performers == inputs.size() when present
+  bool contact_cleanup = true;          // the blend's feet are cleaned (foot_cleanup.h)
 };
 
 // True when a and b agree in every option a session stores (everything but reference_skeleton;

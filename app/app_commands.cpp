@@ -88,6 +88,7 @@ void load_session_file(AppState& state, const std::string& path) {
     return notify(state, path + ": not every input could be loaded", true);
   state.analysis.settings = settings_of(session->options, state);
   state.blend_view.pending = session->ratios;
+  state.blend.set_contact_cleanup(session->contact_cleanup);
   note_opened(state.files, path);
   notify(state, "loaded session " + path, false);
 }
@@ -143,6 +144,7 @@ Result<Session> current_session(const AppState& state) {
   session.options = request.options;
   session.options.progress = nullptr;
   if (state.blend.ready()) session.ratios = state.blend.ratios();
+  session.contact_cleanup = state.blend.contact_cleanup();
   return session;
 }
 

@@ -21,8 +21,9 @@ void carry_out_file_requests(AppState& state);
 // Writes the blend (state.blend must be ready) to `path`: .gltf/.glb/.bvh by extension.
 Status export_blend(const AppState& state, const std::string& path);
 
-// The session of the current state: inputs (performer sources), analysis settings, mirroring and
-// the blend's ratios when ready. Errors: a performer without a file (the built-in demo).
+// The session of the current state: inputs (performer sources), analysis settings, mirroring,
+// the blend's ratios when ready and whether the foot clean-up is on. Errors: a performer without
+// a file (the built-in demo).
 Result<Session> current_session(const AppState& state);
 
 // Adds a notice (and prints it to stderr when `error`, stdout otherwise, for headless runs).

@@ -52,6 +52,7 @@ struct ViewOptions {
   bool show_floor = true;
   bool show_shadows = true;
   bool show_trails = true;
+  bool show_contacts = true;  // markers under planted feet (figure_contacts.h)
   bool show_labels = true;
   bool show_graphs = true;       // the analysis graphs along the bottom (G toggles)
   bool follow = false;           // the camera target moves with the performers (long walks)

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <chrono>
 
+#include "app/incremental_cleanup.h"
 #include "app/ratio_edit.h"
+#include "core/blend_contacts.h"
+#include "core/foot_cleanup.h"
 
 namespace kosei {
 
@@ -21,6 +24,14 @@ BlendRatios without_style(BlendRatios ratios) {
 }
 
 }  // namespace
+
+// What refresh_contacts() compares against after an update.
+struct BlendEditor::Previous {
+  std::vector<std::vector<double>> boundary_frames;  // per list
+  BlendRatios ratios;
+  int frame_count = 0;
+  std::optional<GroundContacts> contacts;
+};
 
 Status BlendEditor::adopt(std::shared_ptr<const Analysis> analysis,
                           const std::optional<BlendRatios>& wanted) {
@@ -52,6 +63,12 @@ Status BlendEditor::adopt(std::shared_ptr<const Analysis> analysis,
   ghost_.emplace(std::move(ghost).value());
   ratios_ = std::move(ratios);
   shape_ = std::move(shape).value();
+  const auto contacts_start = Clock::now();
+  Result<std::vector<GroundContacts>> contacts = kosei::performer_contacts(*analysis_);
+  performer_contacts_ = contacts ? std::move(contacts).value() : std::vector<GroundContacts>{};
+  contact_error_ = contacts ? "" : "ground contacts: " + contacts.error().what();
+  refresh_contacts(nullptr);
+  last_contact_ms_ = ms_since(contacts_start);  // the performers' detection included
   last_update_ms_ = ms_since(start);
   ++revision_;
   return Ok{};
@@ -65,6 +82,10 @@ void BlendEditor::clear() {
   shape_ = {};
   undo_.clear();
   redo_.clear();
+  performer_contacts_.clear();
+  contacts_.reset();
+  contact_error_.clear();
+  drop_cleaned();
   ++revision_;
 }
 
@@ -72,13 +93,106 @@ Status BlendEditor::set_ratios(const BlendRatios& ratios) {
   if (!ready()) return Error{"", 0, "no blend: the analysis has not finished"};
   if (ratios == ratios_) return Ok{};
   const auto start = Clock::now();
-  if (Status s = synth_->update(ratios); !s) return s;
+  Previous before{{}, ratios_, synth_->motion().frame_count, std::move(contacts_)};
+  for (size_t l = 0; l < synth_->setup().lists.size(); ++l)
+    before.boundary_frames.push_back(synth_->boundary_frames(static_cast<int>(l)));
+  contacts_.reset();
+  if (Status s = synth_->update(ratios); !s) {
+    contacts_ = std::move(before.contacts);
+    return s;
+  }
   // The ghost takes the same stop times and poses; validated above, so it cannot fail.
   if (Status s = ghost_->update(without_style(ratios)); !s) return s;
   ratios_ = ratios;
+  refresh_contacts(&before);
   last_update_ms_ = ms_since(start);
   ++revision_;
   return Ok{};
+}
+
+void BlendEditor::set_contact_cleanup(bool on) {
+  if (on == cleanup_) return;
+  cleanup_ = on;
+  if (!ready() || !contacts_) return;
+  const auto start = Clock::now();
+  if (on)
+    clean_all();
+  else
+    drop_cleaned();
+  last_contact_ms_ = ms_since(start);
+  if (!on || cleaned_valid_) ++revision_;
+}
+
+void BlendEditor::refresh_contacts(const Previous* before) {
+  const auto start = Clock::now();
+  last_cleaned_frames_ = 0;
+  last_contact_ms_ = 0.0;
+  if (performer_contacts_.empty()) {
+    contacts_.reset();
+    drop_cleaned();
+    return;
+  }
+  Result<GroundContacts> contacts = blend_contacts(*analysis_, *synth_, performer_contacts_);
+  if (!contacts) {
+    contact_error_ = "ground contacts of the blend: " + contacts.error().what();
+    contacts_.reset();
+    drop_cleaned();
+    return;
+  }
+  contact_error_.clear();
+  contacts_.emplace(std::move(contacts).value());
+  const int n = synth_->motion().frame_count;
+  const bool incremental = cleanup_ && cleaned_valid_ && before != nullptr && before->contacts &&
+                           before->frame_count == n &&
+                           same_contact_levels(*before->contacts, *contacts_);
+  if (!cleanup_) {
+    drop_cleaned();
+  } else if (!incremental) {
+    clean_all();
+  } else {
+    FrameRange dirty = changed_blend_frames(before->boundary_frames, before->ratios, *synth_);
+    const FrameRange flags = changed_contact_frames(*before->contacts, *contacts_);
+    if (!flags.empty()) dirty.add(flags.first, flags.last);
+    const int window = cleanup_window_frames({}, synth_->motion().fps());
+    const FrameRange range =
+        affected_cleaned_frames(dirty, *before->contacts, *contacts_, window, n);
+    if (!range.empty()) clean_range(range.first, range.last);
+  }
+  last_contact_ms_ = ms_since(start);
+}
+
+void BlendEditor::clean_all() {
+  cleaned_ = synth_->motion();
+  const BodyMap& map = analysis_->performers[static_cast<size_t>(analysis_->reference)].map;
+  Result<CleanupStats> stats = clean_foot_contacts(cleaned_, map, *contacts_);
+  cleaned_valid_ = stats.ok();
+  if (!stats) contact_error_ = "foot clean-up: " + stats.error().what();
+  last_cleaned_frames_ = cleaned_.frame_count;
+}
+
+void BlendEditor::clean_range(int lo, int hi) {
+  const Motion& raw = synth_->motion();
+  const int n = raw.frame_count;
+  const int window = cleanup_window_frames({}, raw.fps());
+  const FrameRange range{lo, hi};
+  const FrameRange reads = cleanup_reads(range, *contacts_, window, n);
+  // The clean-up reads raw frames: put them into cleaned_ where it reads, keeping the cleaned
+  // frames outside the range aside and back afterwards.
+  if (scratch_.frame_count != n || scratch_.joint_count() != raw.joint_count()) scratch_ = raw;
+  const FrameRange below{reads.first, lo - 1}, above{hi + 1, reads.last};
+  copy_frames(cleaned_, scratch_, below);
+  copy_frames(cleaned_, scratch_, above);
+  copy_frames(raw, cleaned_, reads);
+  CleanupOptions options;
+  options.first_frame = lo;
+  options.last_frame = hi;
+  const BodyMap& map = analysis_->performers[static_cast<size_t>(analysis_->reference)].map;
+  Result<CleanupStats> stats = clean_foot_contacts(cleaned_, map, *contacts_, options);
+  copy_frames(scratch_, cleaned_, below);
+  copy_frames(scratch_, cleaned_, above);
+  cleaned_valid_ = stats.ok();
+  if (!stats) contact_error_ = "foot clean-up: " + stats.error().what();
+  last_cleaned_frames_ = hi - lo + 1;
 }
 
 double BlendEditor::performer_frame(int k, double blend_frame) const {

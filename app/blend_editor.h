@@ -1,8 +1,10 @@
 // The blend the user edits (the paper's section 4.4, interactively): the Synthesiser of the latest
 // analysis kept up to date under ratio changes, the blend's ghost (its basic motion: the same
 // ratios with style gain 0, the paper's figure 9), the alignment that lets the originals follow
-// the blend, and the undo/redo history of ratio edits. No GL, no ImGui: the UI, the headless
-// script and the tests call the same functions.
+// the blend, the undo/redo history of ratio edits, and the ground contacts: the performers'
+// (core/ground_contact.h), the blend's (core/blend_contacts.h) and the blend with its feet pinned
+// during them (core/foot_cleanup.h, "the clean-up", on by default). No GL, no ImGui: the UI, the
+// headless script and the tests call the same functions.
 #pragma once
 
 #include <memory>
@@ -11,6 +13,7 @@
 
 #include "core/analysis.h"
 #include "core/blend_ratios.h"
+#include "core/ground_contact.h"
 #include "core/result.h"
 #include "core/synthesis.h"
 
@@ -40,8 +43,12 @@ class BlendEditor {
   // not ready, or validate_ratios()'s message; the blend is then unchanged.
   Status set_ratios(const BlendRatios& ratios);
 
-  // The blend and its ghost. Preconditions: ready().
-  const Motion& motion() const { return synth_->motion(); }
+  // The blend as the user sees and exports it: the cleaned blend when the clean-up is on and
+  // succeeded, else the synthesiser's output (raw_motion()). Preconditions: ready().
+  const Motion& motion() const { return cleaned_valid_ ? cleaned_ : synth_->motion(); }
+  // The synthesiser's output, before the clean-up. Preconditions: ready().
+  const Motion& raw_motion() const { return synth_->motion(); }
+  // The blend's basic motion (never cleaned). Preconditions: ready().
   const Motion& ghost() const { return ghost_->motion(); }
   const Synthesiser& synthesiser() const { return *synth_; }
 
@@ -58,6 +65,29 @@ class BlendEditor {
 
   // Milliseconds the last set_ratios() or adopt() spent synthesising (blend and ghost).
   double last_update_ms() const { return last_update_ms_; }
+
+  // --- Ground contacts ------------------------------------------------------------------------
+  // Every performer's contacts on its prepared motion (frames at the analysis frame rate), found
+  // when an analysis is adopted; empty when not ready or when detection failed.
+  const std::vector<GroundContacts>& performer_contacts() const { return performer_contacts_; }
+  // The contacts of the current blend (blend frames), kept up to date under every change; null
+  // when not ready or when detection failed.
+  const GroundContacts* contacts() const { return contacts_ ? &*contacts_ : nullptr; }
+  // The last contact detection or clean-up error ("" = none), e.g. a skeleton without feet. The
+  // blend then stays usable, uncleaned.
+  const std::string& contact_error() const { return contact_error_; }
+  // Whether the clean-up is wanted (default on; kept across analyses).
+  bool contact_cleanup() const { return cleanup_; }
+  // True when motion() is the cleaned blend.
+  bool cleaned() const { return cleaned_valid_; }
+  // Turns the clean-up on or off; bumps revision() when that changes motion().
+  void set_contact_cleanup(bool on);
+  // Milliseconds the last adopt(), set_ratios() or set_contact_cleanup() spent on contacts: the
+  // blend's contacts and clean-up, and for adopt() the performers' detection too (included in
+  // last_update_ms() for adopt() and set_ratios()); and the frames it re-cleaned (set_ratios()
+  // cleans only the frames an edit can change, see app/incremental_cleanup.h).
+  double last_contact_ms() const { return last_contact_ms_; }
+  int last_cleaned_frames() const { return last_cleaned_frames_; }
 
   // --- History --------------------------------------------------------------------------------
   // Records the current ratios as an undo step (call before an edit starts: a slider grabbed, a
@@ -76,6 +106,16 @@ class BlendEditor {
   static constexpr size_t kHistoryLimit = 256;
 
  private:
+  // The blend's contacts and clean-up after the synthesiser changed. `before` is the state before
+  // an update (null: after adopt, recompute everything).
+  struct Previous;
+  void refresh_contacts(const Previous* before);
+  // Cleans every frame of the blend into cleaned_.
+  void clean_all();
+  // Cleans frames [lo, hi] of cleaned_ again (cleaned_ clean elsewhere).
+  void clean_range(int lo, int hi);
+  void drop_cleaned() { cleaned_valid_ = false; }
+
   std::shared_ptr<const Analysis> analysis_;
   std::optional<Synthesiser> synth_;
   std::optional<Synthesiser> ghost_;
@@ -84,6 +124,15 @@ class BlendEditor {
   std::vector<BlendRatios> undo_, redo_;
   double last_update_ms_ = 0.0;
   long revision_ = 0;
+  std::vector<GroundContacts> performer_contacts_;
+  std::optional<GroundContacts> contacts_;
+  std::string contact_error_;
+  bool cleanup_ = true;
+  bool cleaned_valid_ = false;
+  Motion cleaned_;
+  Motion scratch_;  // frames of cleaned_ kept aside during clean_range()
+  double last_contact_ms_ = 0.0;
+  int last_cleaned_frames_ = 0;
 };
 
 }  // namespace kosei

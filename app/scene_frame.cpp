@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "app/figure_contacts.h"
 #include "app/figures.h"
 #include "app/playback.h"
 #include "app/scene_layout.h"
@@ -15,7 +16,9 @@ constexpr float kThicknessPerHeight = 0.022f;
 constexpr float kLabelClearance = 0.16f;  // metres above the top of the head
 constexpr int kMaxTrailPoints = 64;
 constexpr float kGhostOpacity = 0.35f;
-constexpr float kLabelStack = 0.22f;  // metres between stacked labels of overlaid figures
+constexpr float kLabelStack = 0.22f;        // metres between stacked labels of overlaid figures
+constexpr float kMarkerPerHeight = 0.075f;  // contact marker radius as a fraction of height
+constexpr float kMarkerLift = 0.004f;       // metres above the floor
 
 void append_trails(const Performer& p, int frame, const ViewOptions& view,
                    std::vector<Transform>& scratch, std::vector<Polyline>& out) {
@@ -76,12 +79,29 @@ void add_ghost(const AppState& state, int frame, std::vector<Transform>& scratch
       make_skeleton_pose(ghost.motion.skeleton, scratch, placement(state.blend_figure), style));
 }
 
+// Markers under the planted feet of `p`, posed by `world` at its shown frame.
+void add_contact_markers(const AppState& state, const Performer& p,
+                         std::span<const Transform> world, std::vector<ContactMarker>& out) {
+  const GroundContacts* contacts = figure_contacts(state, p);
+  const int frame = contact_frame_now(state, p);
+  if (contacts == nullptr || frame < 0) return;
+  const float radius =
+      std::max(0.03f, kMarkerPerHeight * static_cast<float>(p.height * p.unit.metres_per_unit));
+  for (int side = 0; side < 2; ++side) {
+    if (!contacts->feet[static_cast<size_t>(side)].planted[static_cast<size_t>(frame)]) continue;
+    glm::vec3 at;
+    if (foot_marker_point(p, *contacts, side, world, kMarkerLift, at))
+      out.push_back({at, radius, glm::vec4(p.colour, 0.9f)});
+  }
+}
+
 }  // namespace
 
 void build_scene_frame(const AppState& state, std::vector<Transform>& scratch, SceneFrame& out) {
   out.poses.clear();
   out.trails.clear();
   out.labels.clear();
+  out.contacts.clear();
   int drawn = 0;
   for (const Performer* figure : figures(state)) {
     const Performer& p = *figure;
@@ -91,6 +111,7 @@ void build_scene_frame(const AppState& state, std::vector<Transform>& scratch, S
     world_transforms(p.motion, frame, scratch);
     out.poses.push_back(
         make_skeleton_pose(p.motion.skeleton, scratch, placement(p), figure_style(p, state.view)));
+    if (state.view.show_contacts) add_contact_markers(state, p, scratch, out.contacts);
     const float lift = state.view.side_by_side ? 0.0f : kLabelStack * static_cast<float>(drawn++);
     add_label(out.poses.back(), p, lift, out.labels);
     if (figure == &state.blend_figure && state.view.show_ghost)

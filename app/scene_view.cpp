@@ -6,6 +6,7 @@ Status SceneView::init() {
   if (Status s = backdrop_.init(); !s) return s;
   if (Status s = floor_.init(); !s) return s;
   if (Status s = skeletons_.init(); !s) return s;
+  if (Status s = markers_.init(); !s) return s;
   return lines_.init();
 }
 
@@ -22,6 +23,7 @@ void SceneView::draw(const SceneFrame& frame, const AppState& state, const Camer
   SkeletonLighting lighting;
   if (!state.view.show_shadows || !state.view.show_floor) lighting.shadow_strength = 0.0f;
   skeletons_.draw(frame.poses, view, lighting);
+  markers_.draw(frame.contacts, view);
   if (state.view.show_trails) lines_.draw(frame.trails, view);
 }
 

@@ -1,11 +1,13 @@
-// Draws a SceneFrame with the render library: backdrop, floor, contact shadows, skeletons and
-// trails, into whatever framebuffer is bound (the window's or an offscreen target).
+// Draws a SceneFrame with the render library: backdrop, floor, contact shadows, skeletons,
+// ground contact markers and trails, into whatever framebuffer is bound (the window's or an
+// offscreen target).
 #pragma once
 
 #include "app/app_state.h"
 #include "app/scene_frame.h"
 #include "core/result.h"
 #include "render/backdrop.h"
+#include "render/contact_markers.h"
 #include "render/floor_grid.h"
 #include "render/line_renderer.h"
 #include "render/skeleton_renderer.h"
@@ -25,6 +27,7 @@ class SceneView {
   FloorGrid floor_;
   SkeletonRenderer skeletons_;
   LineRenderer lines_;
+  ContactMarkerRenderer markers_;
 };
 
 }  // namespace kosei

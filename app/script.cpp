@@ -63,6 +63,8 @@ const CommandSpec kCommands[] = {
     {"follow", ScriptOp::Follow, "b", "follow on|off"},
     {"help", ScriptOp::Help, "b", "help on|off"},
     {"files", ScriptOp::Files, "b", "files on|off"},
+    {"contacts", ScriptOp::Contacts, "b", "contacts on|off"},
+    {"contact_cleanup", ScriptOp::ContactCleanup, "b", "contact_cleanup on|off"},
     {"frame_all", ScriptOp::FrameAll, "", "frame_all"},
     {"render", ScriptOp::Render, "N", "render N"},
     {"screenshot", ScriptOp::Screenshot, "F", "screenshot FILE"},

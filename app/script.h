@@ -33,10 +33,13 @@
 //   play | pause                 start or stop playback
 //   speed X                      playback rate, 0.05 <= X <= 4
 //   view side_by_side|overlay    performers in lanes or overlaid
-//   ghost|blend|aligned|graphs|panel|sliders|follow|help|files on|off  the blend's ghost, the
-//                                blend figure, the originals following the blend's clock, the
-//                                analysis graphs, the scene panel, the blend sliders' panel, the
-//                                camera following the figures, the help window, the file window
+//   ghost|blend|aligned|graphs|panel|sliders|follow|help|files|contacts on|off  the blend's
+//                                ghost, the blend figure, the originals following the blend's
+//                                clock, the analysis graphs, the scene panel, the blend sliders'
+//                                panel, the camera following the figures, the help window, the
+//                                file window, the ground contacts (floor markers, timeline bars)
+//   contact_cleanup on|off       the blend's foot clean-up (on by default): the blend shown and
+//                                exported has its feet pinned during ground contacts
 //   frame_all                    fit the camera to the figures in the view the panels leave (it
 //                                turns follow on when they travel), at the next frame
 //   render N                     render N frames, playback advancing one frame each
@@ -92,6 +95,8 @@ enum class ScriptOp {
   Follow,
   Help,
   Files,
+  Contacts,
+  ContactCleanup,
   FrameAll,
   Render,
   Screenshot,

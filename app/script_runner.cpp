@@ -271,6 +271,8 @@ bool ViewOptions::*view_flag(ScriptOp op) {
       return &ViewOptions::show_help;
     case ScriptOp::Files:
       return &ViewOptions::show_files;
+    case ScriptOp::Contacts:
+      return &ViewOptions::show_contacts;
     default:
       return &ViewOptions::show_blend_panel;  // Sliders
   }
@@ -282,6 +284,8 @@ void view_command(const ScriptCommand& c, AppState& state) {
     state.requests.relayout = state.requests.frame_camera = true;
   } else if (c.op == ScriptOp::FrameAll) {
     state.requests.frame_camera = true;
+  } else if (c.op == ScriptOp::ContactCleanup) {
+    state.blend.set_contact_cleanup(c.flag);
   } else {
     state.view.*view_flag(c.op) = c.flag;
   }
@@ -336,6 +340,8 @@ Status run_command(const ScriptCommand& c, AppState& state, ScriptHost& host, st
     case ScriptOp::Follow:
     case ScriptOp::Help:
     case ScriptOp::Files:
+    case ScriptOp::Contacts:
+    case ScriptOp::ContactCleanup:
     case ScriptOp::FrameAll:
       view_command(c, state);
       return Ok{};

@@ -224,6 +224,21 @@ void gain_line(AppState& state) {
                       kMaxBlendWeight);
 }
 
+// The clean-up toggle (BlendEditor::set_contact_cleanup), and why it cannot clean when it cannot.
+void cleanup_line(AppState& state) {
+  bool on = state.blend.contact_cleanup();
+  if (ImGui::Checkbox("Foot clean-up", &on)) state.blend.set_contact_cleanup(on);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "pin each foot during its ground contacts (no sliding, no floor penetration); the "
+        "exported blend is what you see");
+  const std::string& error = state.blend.contact_error();
+  if (error.empty()) return;
+  ImGui::SameLine();
+  ImGui::TextColored(kErrorColour, "unavailable");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", error.c_str());
+}
+
 // The row label (segment number and duration; the frame range in its tooltip), as a selectable
 // so that it takes the row's context menu.
 void row_label(const AppState& state, int row) {
@@ -350,8 +365,13 @@ void ratio_table(AppState& state, const PanelContext& ctx, float height) {
 
 void footer(const AppState& state) {
   const Motion& m = state.blend.motion();
-  ImGui::TextColored(dim_text(), "synthesis %.1f ms   blend %d fr  %.2f s",
-                     state.blend.last_update_ms(), m.frame_count, m.duration());
+  ImGui::TextColored(dim_text(), "synthesis %.1f ms (contacts %.1f)   blend %d fr",
+                     state.blend.last_update_ms(), state.blend.last_contact_ms(), m.frame_count);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "the last edit's re-synthesis, of which the ground contacts and foot "
+        "clean-up; the blend lasts %.2f s",
+        m.duration());
 }
 
 std::vector<std::string> performer_names(const AppState& state) {
@@ -368,6 +388,7 @@ void panel_contents(AppState& state, float height) {
   ctx.caption = weight_caption(performer_names(state));
   caption_line(ctx);
   gain_line(state);
+  cleanup_line(state);
   history_buttons(state);
   list_combo(state, ctx);
   if (!state.blend_view.error.empty()) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "app/figure_contacts.h"
 #include "app/figures.h"
 #include "app/graph_panel.h"
 #include "app/ui_blend.h"
@@ -157,10 +158,19 @@ void view_section(AppState& state) {
   ImGui::Checkbox("aligned", &view.aligned);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("the performers follow the blend segment by segment (else own clocks)");
-  ImGui::SetNextItemWidth(-1.0f);
+  ImGui::Checkbox("contacts", &view.show_contacts);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "planted feet: a ring on the floor, and bars on the timeline (upper left foot, lower "
+        "right)");
+  // The two sliders share a row, so that the panel fits a 720-pixel window.
+  const float half = 0.5f * (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x);
+  ImGui::SetNextItemWidth(half);
   ImGui::SliderFloat("##trail", &view.trail_seconds, 0.1f, 3.0f, "trail %.1f s");
+  ImGui::SameLine();
   ImGui::SetNextItemWidth(-1.0f);
-  ImGui::SliderFloat("##thickness", &view.bone_thickness, 0.3f, 2.5f, "bone thickness %.2f");
+  ImGui::SliderFloat("##thickness", &view.bone_thickness, 0.3f, 2.5f, "bones %.2f");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("bone thickness");
   if (ImGui::Button("Frame all", ImVec2(-1.0f, 0.0f))) state.requests.frame_camera = true;
   ImGui::Checkbox("Blend panel (B)", &view.show_blend_panel);
   ImGui::SameLine(150.0f);
@@ -261,6 +271,40 @@ void segment_ticks(const AppState& state, ImVec2 lo, ImVec2 hi, double duration)
   }
 }
 
+// Every figure's ground contacts (figure_contacts.h contact_spans) as two thin translucent bars
+// in its band of the time slider (lo..hi, bands as segment_ticks): the left foot's in the upper
+// half, the right foot's in the lower, over the playback times where that foot is planted. At
+// least a pixel wide; translucent so the slider's grab stays visible.
+void contact_bars(const AppState& state, ImVec2 lo, ImVec2 hi, double duration) {
+  if (!state.view.show_contacts || !state.blend.ready() || duration <= 0.0) return;
+  const float inset = 2.0f + 0.5f * ImGui::GetStyle().GrabMinSize;
+  const float x0 = lo.x + inset, x1 = hi.x - inset;
+  const std::vector<const Performer*> shown = figures(state);
+  const int count = static_cast<int>(shown.size());
+  const float band = (hi.y - lo.y) / static_cast<float>(std::max(count, 1));
+  auto x_at = [&](double t) {
+    return x0 + static_cast<float>(std::clamp(t / duration, 0.0, 1.0)) * (x1 - x0);
+  };
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  for (int i = 0; i < count; ++i) {
+    const Performer& figure = *shown[static_cast<size_t>(i)];
+    const ImU32 colour = colour_u32(figure.colour, 0.6f);
+    const float top = lo.y + band * static_cast<float>(i) + 0.1f * band;
+    const float bottom = lo.y + band * static_cast<float>(i + 1) - 0.1f * band;
+    const float middle = 0.5f * (top + bottom);
+    const auto feet = contact_spans(state, figure);
+    for (size_t side = 0; side < 2; ++side) {
+      const float y0 = side == 0 ? top : middle + 0.5f;
+      const float y1 = side == 0 ? middle - 0.5f : bottom;
+      for (const ContactSpan& span : feet[side]) {
+        const float a = std::floor(x_at(span.start));
+        const float b = std::max(a + 1.0f, std::ceil(x_at(span.end)));
+        draw->AddRectFilled(ImVec2(a, y0), ImVec2(b, y1), colour);
+      }
+    }
+  }
+}
+
 void transport_bar(AppState& state, const PlaybackTimeline& timeline) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(kMargin, display.y - kTransportHeight - kMargin),
@@ -288,6 +332,7 @@ void transport_bar(AppState& state, const PlaybackTimeline& timeline) {
     playback.time = std::clamp(static_cast<double>(t), 0.0, timeline.duration);
     playback.playing = false;
   }
+  contact_bars(state, ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), timeline.duration);
   segment_ticks(state, ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), timeline.duration);
   ImGui::SameLine();
   ImGui::TextUnformatted(info);

@@ -54,7 +54,7 @@ TEST(BlendEditor, AdoptsTheEvenBlendAndMatchesSynthesise) {
   EXPECT_EQ(editor.ratios(), even_ratios(shape));
   Result<Motion> pure = synthesise(*cached_analysis(), even_ratios(shape));
   ASSERT_TRUE(pure.ok());
-  EXPECT_EQ(max_rotation_difference(editor.motion(), *pure), 0.0);
+  EXPECT_EQ(max_rotation_difference(editor.raw_motion(), *pure), 0.0);
   // The ghost is the same blend without style: the basic motion.
   BlendRatios basic = even_ratios(shape);
   basic.style_gain = 0.0;
@@ -89,14 +89,15 @@ TEST(BlendEditor, SliderEditsEqualAPureSynthesisAndAreUndoable) {
   EXPECT_DOUBLE_EQ(ratio_value(editor.ratios(), 0, Aspect::Style, 2), 1.0);
   Result<Motion> pure = synthesise(*cached_analysis(), editor.ratios());
   ASSERT_TRUE(pure.ok());
-  EXPECT_EQ(max_rotation_difference(editor.motion(), *pure), 0.0);
+  EXPECT_EQ(max_rotation_difference(editor.raw_motion(), *pure), 0.0);
   const Motion edited = editor.motion();
   EXPECT_GT(max_rotation_difference(edited, *synthesise(*cached_analysis(), start)), 1e-3);
 
   ASSERT_TRUE(editor.undo());  // the whole drag is one step
   EXPECT_EQ(editor.ratios(), start);
   EXPECT_FALSE(editor.can_undo());
-  EXPECT_EQ(max_rotation_difference(editor.motion(), *synthesise(*cached_analysis(), start)), 0.0);
+  EXPECT_EQ(max_rotation_difference(editor.raw_motion(), *synthesise(*cached_analysis(), start)),
+            0.0);
   ASSERT_TRUE(editor.redo());
   EXPECT_EQ(max_rotation_difference(editor.motion(), edited), 0.0);
   EXPECT_FALSE(editor.redo());

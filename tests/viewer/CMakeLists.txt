@@ -39,6 +39,12 @@ add_test(NAME viewer_script_blend_edit
 set_tests_properties(viewer_script_blend_edit PROPERTIES TIMEOUT 300
                      ENVIRONMENT "${KOSEI_GL_TEST_ENV}")
 
+add_test(NAME viewer_contacts
+         COMMAND ${CMAKE_COMMAND} -DKOSEI=$<TARGET_FILE:kosei> -DPNG_CHECK=$<TARGET_FILE:png_check>
+                 -DOUT_DIR=${KOSEI_VIEWER_TEST_DIR}/contacts
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/contacts_test.cmake)
+set_tests_properties(viewer_contacts PROPERTIES TIMEOUT 300 ENVIRONMENT "${KOSEI_GL_TEST_ENV}")
+
 foreach(case parse runtime)
   add_test(NAME viewer_bad_script_${case}
            COMMAND ${CMAKE_COMMAND} -DKOSEI=$<TARGET_FILE:kosei> -DOUT_DIR=${KOSEI_VIEWER_TEST_DIR}/bad

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <system_error>
+#include <thread>
 
 namespace kosei {
 
@@ -348,6 +350,33 @@ Result<RatioShape> ratio_shape(const Analysis& analysis) {
 
 // --- Synthesiser ---
 
+namespace {
+
+// A segment with at least this many (frame, joint) outputs is evaluated on two threads: about
+// 0.25 ms of work at ~110 ns each, several times the cost of starting a thread.
+constexpr long long kParallelEvaluations = 2000;
+
+// True when the machine has a second core (asked once).
+bool parallel_available() {
+  static const bool available = std::thread::hardware_concurrency() >= 2;
+  return available;
+}
+
+// Where to split `joints` so that both parts hold about half the work: a styled joint (a style
+// blend and the output) counts four, an unstyled one (the output only) one. In [1, size).
+size_t balanced_split(const std::vector<int>& joints, const std::vector<std::uint8_t>& styled) {
+  auto cost = [&](int j) { return styled[static_cast<size_t>(j)] != 0 ? 4 : 1; };
+  long long total = 0;
+  for (int j : joints) total += cost(j);
+  long long sum = 0;
+  size_t split = 0;
+  while (split + 1 < joints.size() && 2 * (sum + cost(joints[split])) <= total)
+    sum += cost(joints[split++]);
+  return std::max<size_t>(split, 1);
+}
+
+}  // namespace
+
 Synthesiser::Synthesiser(const Analysis& analysis, SynthesisSetup setup)
     : analysis_(&analysis), setup_(std::move(setup)) {
   const Motion& ref = analysis.performers[setup_.reference].motion;
@@ -357,7 +386,10 @@ Synthesiser::Synthesiser(const Analysis& analysis, SynthesisSetup setup)
   for (int j = 1; j < ref.joint_count(); ++j)
     animated_[j] = setup_.translations && ref.skeleton.has_position_channels(j);
   scratch_.resize(setup_.performers);
-  track_joint_.resize(setup_.performers);
+  for (StyleScratch& b : style_scratch_) {
+    b.samples.resize(setup_.performers);
+    b.track.resize(setup_.performers);
+  }
   const size_t per_joint = static_cast<size_t>(setup_.performers) * ref.joint_count();
   sources_.resize(per_joint);
   track_.resize(per_joint);
@@ -509,15 +541,35 @@ void Synthesiser::evaluate_segment(int list, int s, bool style) {
     arcs_[j] = make_arc(keys_[j][s].rotation, keys_[j][s + 1].rotation);
     if (style) start_styles(list, s, j);
   }
+  const long long n = static_cast<long long>(t1 - t0) * static_cast<long long>(joints.size());
+  const std::span<const int> all(joints);
+  const size_t split = n >= kParallelEvaluations && parallel_available() && joints.size() >= 2
+                           ? balanced_split(joints, styled_)
+                           : joints.size();
+  bool done = false;
+  if (split < joints.size()) {
+    try {
+      std::thread other(
+          [&] { evaluate_joints(list, s, style, t0, t1, all.subspan(split), style_scratch_[1]); });
+      evaluate_joints(list, s, style, t0, t1, all.first(split), style_scratch_[0]);
+      other.join();
+      done = true;
+    } catch (const std::system_error&) {  // no thread could be started: the one thread does all
+    }
+  }
+  if (!done) evaluate_joints(list, s, style, t0, t1, all, style_scratch_[0]);
+  work_.evaluated += n;
+  if (style) work_.styles_blended += n;
+}
+
+void Synthesiser::evaluate_joints(int list, int s, bool style, int t0, int t1,
+                                  std::span<const int> joints, StyleScratch& scratch) {
   // Frame by frame, joints inner: the frames x joints arrays are read and written in order.
   for (int t = t0; t < t1; ++t)
     for (int j : joints) {
-      if (style) evaluate_style(list, s, t, j);
+      if (style) evaluate_style(list, s, t, j, scratch);
       evaluate_output(s, t, j);
     }
-  const long long n = static_cast<long long>(t1 - t0) * static_cast<long long>(joints.size());
-  work_.evaluated += n;
-  if (style) work_.styles_blended += n;
 }
 
 void Synthesiser::start_styles(int list, int s, int j) {
@@ -569,7 +621,7 @@ Synthesiser::StyleSample Synthesiser::sample_style(const Source& src, double dt)
   return out;
 }
 
-void Synthesiser::evaluate_style(int list, int s, int t, int j) {
+void Synthesiser::evaluate_style(int list, int s, int t, int j, StyleScratch& scratch) {
   const int k_count = setup_.performers;
   const size_t joints = static_cast<size_t>(motion_.joint_count());
   const size_t i = t * joints + j;
@@ -584,13 +636,13 @@ void Synthesiser::evaluate_style(int list, int s, int t, int j) {
   Vec3 translation = Vec3::Zero();
   for (int k = 0; k < k_count; ++k) {
     const StyleSample sample = sample_style(sources_[k * joints + j], dt);
-    scratch_[k] = sample.rotation;
+    scratch.samples[k] = sample.rotation;
     translation += w[k] * sample.translation;
   }
   // track_ holds performer-major state; gather this joint's K entries.
-  for (int k = 0; k < k_count; ++k) track_joint_[k] = track_[k * joints + j];
-  const Quat blended = blend_rotations_tracked(scratch_, w, track_joint_);
-  for (int k = 0; k < k_count; ++k) track_[k * joints + j] = track_joint_[k];
+  for (int k = 0; k < k_count; ++k) scratch.track[k] = track_[k * joints + j];
+  const Quat blended = blend_rotations_tracked(scratch.samples, w, scratch.track);
+  for (int k = 0; k < k_count; ++k) track_[k * joints + j] = scratch.track[k];
   if (gain == 1.0) {
     style_[i] = blended;
     translation_style_[i] = translation;

@@ -47,6 +47,7 @@
 // matched by name.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -169,6 +170,8 @@ Result<Motion> synthesise(const Analysis& analysis, const BlendRatios& ratios);
 //    frames, so later segments do not move. Only the body's last stop time changes the output's
 //    length: the arrays are then cut or extended at the end (frame-major, earlier frames stay in
 //    place) and the last segment of every list is recomputed.
+// A segment of 2,000 (frame, joint) outputs or more is computed on two threads, its joints split
+// between them (each output is the same computation, so the bits do not depend on it).
 // The Analysis must outlive the Synthesiser and stay unchanged.
 class Synthesiser {
  public:
@@ -236,9 +239,18 @@ class Synthesiser {
   // A performer's style at dt frames after the start of the output segment: at its frame
   // f0 + dt * scale, between its two frames around it by slerp (lerp for translations).
   StyleSample sample_style(const Source& src, double dt) const;
+  // Per-thread buffers of evaluate_style(): one rotation per performer each.
+  struct StyleScratch {
+    std::vector<Quat> samples;
+    std::vector<Quat> track;  // one joint's entries of track_
+  };
   // The blended, gained style of joint j at frame t of segment s (frames in increasing order
   // after start_styles(): the blend tracks hemispheres from frame to frame).
-  void evaluate_style(int list, int s, int t, int j);
+  void evaluate_style(int list, int s, int t, int j, StyleScratch& scratch);
+  // evaluate_style() (when `style`) and evaluate_output() of frames [t0, t1) of segment s for
+  // `joints` (a part of the list's joints).
+  void evaluate_joints(int list, int s, bool style, int t0, int t1, std::span<const int> joints,
+                       StyleScratch& scratch);
   // The output of joint j at frame t of segment s from the keys and the cached style.
   void evaluate_output(int s, int t, int j);
 
@@ -260,8 +272,10 @@ class Synthesiser {
   // source and its blend_rotations_tracked() state.
   std::vector<Source> sources_;
   std::vector<Quat> track_;
-  std::vector<Quat> track_joint_;  // one joint's entries of track_
-  std::vector<Arc> arcs_;          // per output joint: its basic rotation in the segment
+  // evaluate_segment() splits a large segment's joints between this thread and one more, each
+  // with its own buffers; every (frame, joint) output is the same computation either way.
+  std::array<StyleScratch, 2> style_scratch_;
+  std::vector<Arc> arcs_;  // per output joint: its basic rotation in the segment
   Work work_;
 };
 

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/motion_height.h"
-
 namespace kosei {
 
 namespace {
@@ -91,9 +89,13 @@ Result<GroundContacts> blend_contacts(const Analysis& analysis, const Synthesise
   const PerformerAnalysis& ref = analysis.performers[static_cast<size_t>(setup.reference)];
   GroundContacts out;
   out.fps = motion.fps();
-  out.height = motion_height(motion, ref.map);
   const std::vector<double> w = mean_pose_weights(ratios);
   std::vector<double> values(static_cast<size_t>(k_count));
+  // The performers' standing heights, not motion_height() of the blend: that would run forward
+  // kinematics over the blend on every slider move, and the heights (on the reference skeleton
+  // after link normalisation) follow the stop poses like the floor.
+  for (int k = 0; k < k_count; ++k) values[k] = performers[k].height;
+  out.height = weighted(w, values);
   for (int k = 0; k < k_count; ++k) values[k] = performers[k].floor;
   out.floor = weighted(w, values);
 

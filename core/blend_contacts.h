@@ -15,9 +15,9 @@
 // frame rate. Works for any K >= 2.
 //
 // Floor and points: the blend has the reference performer's skeleton, so its feet are the
-// reference's heel and toe joints; the floor and each point's ground level are the performers'
-// values averaged with the stop-pose weights (mean over the body's boundaries), since heights
-// follow the stop poses.
+// reference's heel and toe joints; the floor, each point's ground level and the standing height
+// are the performers' values averaged with the stop-pose weights (mean over the body's
+// boundaries), since heights follow the stop poses.
 #pragma once
 
 #include <cstdint>

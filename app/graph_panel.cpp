@@ -52,7 +52,8 @@ std::string effectors_label(const std::vector<BodyPart>& effectors) {
   if (effectors.empty()) return body_part_name(BodyPart::LeftHand);
   if (effectors.size() == kLimbParts.size()) return "hands and feet";
   std::string label = body_part_name(effectors[0]);
-  for (size_t i = 1; i < effectors.size(); ++i) label += std::string("+") + body_part_name(effectors[i]);
+  for (size_t i = 1; i < effectors.size(); ++i)
+    label += std::string("+") + body_part_name(effectors[i]);
   return label;
 }
 
@@ -99,8 +100,8 @@ int speed_plot(ImDrawList* draw, const AppState& state, const Analysis& a, int k
   const glm::vec3 colour = colour_of(state, k);
   char title[160];
   std::snprintf(title, sizeof title, "%s%s: %s speed (normalised), %d segments", p.name.c_str(),
-                k == a.reference ? " (reference)" : "",
-                effectors_label(a.body.effectors).c_str(), std::max(0, static_cast<int>(p.segment_frames.size()) - 1));
+                k == a.reference ? " (reference)" : "", effectors_label(a.body.effectors).c_str(),
+                std::max(0, static_cast<int>(p.segment_frames.size()) - 1));
   draw_axes(draw, area, title, "frame", true, colour_u32(colour));
   shade_segment(draw, area, p.segment_frames, state.analysis.hovered_segment);
   for (int f : p.segment_frames) draw_vline(draw, area, f, colour_u32(colour, 0.45f), 1.0f);
@@ -134,10 +135,8 @@ int mixture_plot(ImDrawList* draw, const AppState& state, const Analysis& a, ImV
   draw_axes(draw, area, title, "", true);
   shade_segment(draw, area, body.boundaries.index, state.analysis.hovered_segment);
   for (double b : body.boundaries.position) draw_vline(draw, area, b, kSegmentColour, 1.0f);
-  // The baseline cuts the reference's own frames: shown at the step where the reference gets there.
-  for (int f : a.baseline.index)
-    draw_vline(draw, area, timeline_step_at(a.timeline, a.reference, f), kBaselineColour, 1.5f,
-               0.08f);
+  for (double b : a.baseline.boundaries.position)
+    draw_vline(draw, area, b, kBaselineColour, 1.5f, 0.08f);
   draw_samples(draw, area, curve, 0.0, 1.0, kCurveColour, 1.0f);
   // The sum first and thick, every Gaussian on top of it thin: both stay visible where they agree.
   draw_function(draw, area, model, kSumColour, 3.0f);

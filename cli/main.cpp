@@ -15,7 +15,8 @@ constexpr const char* kUsage =
     "  demo -o DIR            write the built-in demo pair as two BVH files\n"
     "  analyze A B [C ...]    segment performances into basic motions and styles (JSON)\n"
     "  blend A B [C ...] -o F blend performances by stop time, stop pose and style\n"
-    "  figure A B [C ...] -o F the analysis graphs as an SVG figure\n";
+    "  figure A B [C ...] -o F the analysis graphs as an SVG figure\n"
+    "  stability partners|variants FILES...  the segmentation's stability figures (JSON)\n";
 
 }  // namespace
 
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
   if (command == "analyze") return kosei::cli::run_analyze(args);
   if (command == "blend") return kosei::cli::run_blend(args);
   if (command == "figure") return kosei::cli::run_figure(args);
+  if (command == "stability") return kosei::cli::run_stability(args);
   if (command == "--help" || command == "-h" || command == "help") {
     std::cout << kUsage;
     return 0;

@@ -230,6 +230,19 @@ Result<TimelineSegmentation> segment_timeline(const Timeline& timeline,
   return seg;
 }
 
+BaselineSegmentation baseline_segmentation(const Timeline& timeline,
+                                           const std::vector<double>& speed_curve,
+                                           const std::vector<int>& frame_counts,
+                                           const BaselineOptions& o, double fps) {
+  BaselineSegmentation b;
+  SpeedMinimaOptions minima;
+  minima.smoothing_sigma = o.smoothing_s * fps;
+  minima.min_separation = static_cast<int>(std::lround(o.min_separation_s * fps));
+  b.boundaries = segment_by_speed_minima(speed_curve, minima);
+  b.performer_frames = boundary_frames(timeline, b.boundaries, frame_counts);
+  return b;
+}
+
 // Speeds of one effector set for every performer.
 std::vector<std::vector<double>> performer_speeds(const std::vector<PerformerAnalysis>& ps,
                                                   const std::vector<BodyPart>& effectors,
@@ -435,7 +448,8 @@ Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions&
   }
   clock.lap("segmentation", 0.85);
 
-  a.baseline = segment_by_speed_minima(a.performers[o.reference].velocities.speed, o.baseline);
+  a.baseline =
+      baseline_segmentation(a.timeline, a.body.speed_curve, frame_counts, o.baseline, a.fps);
   clock.lap("baseline", 0.87);
 
   Status decomposed =

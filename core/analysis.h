@@ -14,7 +14,7 @@
 //     timeline longer than MixtureOptions::window_length, 2048 steps by default, in overlapping
 //     windows fitted independently and merged, see fit_gaussian_mixture()), boundaries
 //     where neighbouring Gaussians meet, mapped back to every performer's frames (per body part
-//     too, in per-part mode); the speed-minima baseline on the reference for comparison;
+//     too, in per-part mode); the speed-minima baseline on the same curve for comparison;
 //  6. decompose: basic motion and style of every performer at its own stop times.
 #pragma once
 
@@ -52,6 +52,13 @@ inline MixtureOptions default_analysis_mixture() {
   return m;
 }
 
+// The thresholds of the speed-minima baseline, in seconds (converted to timeline steps at the
+// analysis frame rate).
+struct BaselineOptions {
+  double smoothing_s = 1.0 / 120.0;  // Gaussian smoothing of the summed curve before the minima
+  double min_separation_s = 0.1;     // a minimum this close to the previous boundary is ignored
+};
+
 // Called by analyze() after each stage with the fraction of the work done (0..1, increasing;
 // 1 when finished), on analyze()'s thread. For progress bars; it must not throw.
 using AnalysisProgress = std::function<void(double done)>;
@@ -78,7 +85,7 @@ struct AnalysisOptions {
   // one could only fit a capture spike.
   MixtureOptions mixture = default_analysis_mixture();
   MixtureSegmentOptions segmentation;
-  SpeedMinimaOptions baseline;
+  BaselineOptions baseline;
   double placement_window_s = 0.5;  // start placement window for floor alignment
   AnalysisProgress progress;        // optional; not part of the analysis's result
   // Worker threads for the independent work of a stage (per performer: prepare, velocities, the
@@ -130,6 +137,13 @@ struct TimelineSegmentation {
   std::vector<std::vector<int>> performer_frames;  // [k]: boundaries as frames of performer k
 };
 
+// The earlier method (paper section 2.1, speed minima) on the same summed, aligned curve as the
+// mixture: a fair baseline to compare the mixture's boundaries with.
+struct BaselineSegmentation {
+  SegmentBoundaries boundaries;                    // in timeline steps
+  std::vector<std::vector<int>> performer_frames;  // [k]: boundaries as frames of performer k
+};
+
 struct StageTiming {
   std::string stage;
   double ms = 0.0;
@@ -145,8 +159,8 @@ struct Analysis {
   Timeline timeline;
   TimelineSegmentation body;                // the main segmentation
   std::vector<TimelineSegmentation> limbs;  // per-part mode: one per kLimbParts entry
-  // The earlier method (speed minima) on the reference's own speed curve.
-  SegmentBoundaries baseline;
+  // The earlier method (speed minima) on the body's summed speed curve.
+  BaselineSegmentation baseline;
   double max_reconstruction_error_rad = 0.0;  // over all performers
   std::vector<StageTiming> timings;           // in stage order, then "total"
   std::vector<std::string> warnings;          // e.g. a DTW path touching its band's edge

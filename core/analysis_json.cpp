@@ -28,7 +28,8 @@ nlohmann::ordered_json segmentation_json(const TimelineSegmentation& s) {
   return j;
 }
 
-nlohmann::ordered_json performer_json(const PerformerAnalysis& p, bool per_part) {
+nlohmann::ordered_json performer_json(const PerformerAnalysis& p, const std::vector<int>& baseline,
+                                      bool per_part) {
   nlohmann::ordered_json j;
   j["file"] = p.name;
   j["frames"] = p.motion.frame_count;
@@ -43,6 +44,7 @@ nlohmann::ordered_json performer_json(const PerformerAnalysis& p, bool per_part)
       parts[body_part_name(part)] = p.part_segment_frames[static_cast<int>(part)];
     j["part_segment_frames"] = parts;
   }
+  j["baseline_segment_frames"] = baseline;
   j["velocity_scale"] = p.velocities.scale;
   j["clamped_frames"] = p.velocities.clamped_frames;
   j["max_reconstruction_error_rad"] = p.max_reconstruction_error_rad;
@@ -66,8 +68,9 @@ nlohmann::ordered_json analysis_json(const Analysis& a, const AnalysisJsonOption
   j["reference"] = a.reference;
   j["fps"] = a.fps;
   j["performers"] = nlohmann::ordered_json::array();
-  for (const PerformerAnalysis& p : a.performers)
-    j["performers"].push_back(performer_json(p, per_part));
+  for (size_t k = 0; k < a.performers.size(); ++k)
+    j["performers"].push_back(
+        performer_json(a.performers[k], a.baseline.performer_frames[k], per_part));
   j["alignments"] = nlohmann::ordered_json::array();
   for (size_t k = 0; k < a.alignments.size(); ++k) {
     if (static_cast<int>(k) == a.reference)
@@ -85,8 +88,8 @@ nlohmann::ordered_json analysis_json(const Analysis& a, const AnalysisJsonOption
       limbs[body_part_name(s.effectors.front())] = segmentation_json(s);
     j["limbs"] = limbs;
   }
-  j["baseline_segment_frames"] = a.baseline.index;
-  j["baseline_segment_count"] = a.baseline.segment_count();
+  j["baseline_segment_boundaries"] = a.baseline.boundaries.position;
+  j["baseline_segment_count"] = a.baseline.boundaries.segment_count();
   j["max_reconstruction_error_rad"] = a.max_reconstruction_error_rad;
   j["warnings"] = a.warnings;
   if (o.timings) {

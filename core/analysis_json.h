@@ -12,12 +12,14 @@ struct AnalysisJsonOptions {
 };
 
 // Keys: reference, fps, performers[k] {file, frames, fps, source_frames, source_fps, mirrored,
-// segment_frames, part_segment_frames (per-part mode), max_reconstruction_error_rad},
+// segment_frames, part_segment_frames (per-part mode), baseline_segment_frames,
+// max_reconstruction_error_rad},
 // alignments[k] ({path: [[reference frame, frame of k], ...], cost, band, touched_band_edge};
 // null for the reference), timeline_length, speed_curve, gaussians [{weight (the amplitude w of
 // w exp(-(t-c)^2 / 2 sigma^2), curve units), mixing_weight, center, sigma}] in timeline (path
-// index) units, segment_boundaries (timeline units), limbs (per-part mode), baseline_segment_frames
-// (reference performer), max_reconstruction_error_rad, warnings, timings_ms (optional).
+// index) units, segment_boundaries (timeline units), limbs (per-part mode),
+// baseline_segment_boundaries (timeline units) and baseline_segment_count, max_reconstruction_error_rad,
+// warnings, timings_ms (optional).
 nlohmann::ordered_json analysis_json(const Analysis& analysis, const AnalysisJsonOptions& o = {});
 
 }  // namespace kosei

@@ -242,20 +242,6 @@ void speed_panel(SvgDocument& doc, const Analysis& a, int k, const Box& box, con
   doc.close_group();
 }
 
-// The first timeline step at which the reference reaches `frame` (its frames are non-decreasing
-// along the timeline); 0 for an empty timeline.
-int step_at_reference_frame(const Timeline& t, int reference, int frame) {
-  int lo = 0, hi = std::max(0, t.length() - 1);
-  while (lo < hi) {
-    const int mid = (lo + hi) / 2;
-    if (t.frame(mid, reference) < frame)
-      lo = mid + 1;
-    else
-      hi = mid;
-  }
-  return lo;
-}
-
 double mixture_value(const GaussianMixture& m, double t) {
   double sum = m.background_level;
   for (const GaussianComponent& g : m.components) sum += component_value(g, t);
@@ -277,13 +263,10 @@ void draw_gaussians(SvgDocument& doc, const PlotRect& r, const GaussianMixture& 
   doc.close_group();
 }
 
-// The speed-minima baseline of the reference, as ticks rising from the bottom of the plot.
+// The speed-minima baseline of the same curve, as ticks rising from the bottom of the plot.
 void draw_baseline(SvgDocument& doc, const PlotRect& r, const Analysis& a) {
-  const bool usable =
-      a.timeline.length() > 0 && a.timeline.performers == static_cast<int>(a.performers.size());
   doc.open_group(svg_attr("class", "baselines") + stroke(kBaselineColour, 1.5));
-  for (int f : a.baseline.index) {
-    const double x = usable ? step_at_reference_frame(a.timeline, a.reference, f) : f;
+  for (double x : a.baseline.boundaries.position) {
     doc.line({r.px(x), r.bottom()}, {r.px(x), r.bottom() - 0.1 * r.height},
              svg_attr("class", "baseline"));
   }

@@ -30,7 +30,7 @@ struct FigureOptions {
 //      fitted Gaussian (thin, class="gaussian", one per component), their sum with the background
 //      level (thick, class="mixture-sum"), the segment boundaries (class="segment", one per
 //      body.boundaries entry) and the speed-minima baseline boundaries as ticks at the bottom
-//      (class="baseline", one per baseline entry, at the step where the reference reaches it)
+//      (class="baseline", one per baseline.boundaries entry, on the same timeline)
 //      (the paper's figures 7 and 8);
 //  (c) the DTW path of every performer against the reference (class="dtw-path"), reference
 //      frame against performer frame, in a square panel (<g class="panel" id="dtw">) with each

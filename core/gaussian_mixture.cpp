@@ -9,6 +9,8 @@
 #include <string>
 #include <thread>
 
+#include "core/curve_peaks.h"
+
 namespace kosei {
 namespace {
 
@@ -56,68 +58,8 @@ struct Workspace {
   double background = 0.0;  // sum_t w_t times the background responsibility
 };
 
-struct Peak {
-  int index = 0;
-  double height = 0.0;
-  double persistence = 0.0;
-};
-
-int find_root(std::vector<int>& parent, int i) {
-  while (parent[i] != i) {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
-}
-
-// Local maxima of `x` ranked by persistence (then height, then position), by a union-find sweep
-// from the highest sample down: where two rising regions meet, the lower peak dies.
-std::vector<Peak> persistent_peaks(const std::vector<double>& x) {
-  const int n = static_cast<int>(x.size());
-  std::vector<int> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(),
-            [&](int a, int b) { return x[a] > x[b] || (x[a] == x[b] && a < b); });
-  std::vector<int> rank(n);
-  for (int r = 0; r < n; ++r) rank[order[r]] = r;
-  std::vector<int> parent(n, -1);
-  std::vector<int> peak_of(n, -1);  // for roots: the sample index of the component's peak
-  std::vector<Peak> peaks;
-  std::vector<int> peak_slot(n, -1);
-  for (int idx : order) {
-    parent[idx] = idx;
-    peak_of[idx] = idx;
-    peak_slot[idx] = static_cast<int>(peaks.size());
-    peaks.push_back({idx, x[idx], 0.0});
-    for (int nb : {idx - 1, idx + 1}) {
-      if (nb < 0 || nb >= n || parent[nb] < 0) continue;
-      const int ra = find_root(parent, idx);
-      const int rb = find_root(parent, nb);
-      if (ra == rb) continue;
-      // The component whose peak comes later in the order (lower, or equal and later) dies here.
-      const bool a_dies = rank[peak_of[ra]] > rank[peak_of[rb]];
-      const int dying = a_dies ? ra : rb;
-      const int surviving = a_dies ? rb : ra;
-      peaks[peak_slot[peak_of[dying]]].persistence = x[peak_of[dying]] - x[idx];
-      parent[dying] = surviving;
-    }
-  }
-  const double lowest = x[order.back()];
-  std::vector<Peak> out;
-  for (const Peak& p : peaks)
-    if (p.persistence > 0.0 || p.index == order.front()) out.push_back(p);
-  for (Peak& p : out)  // the global maximum never dies
-    if (p.index == order.front()) p.persistence = p.height - lowest;
-  std::sort(out.begin(), out.end(), [](const Peak& a, const Peak& b) {
-    if (a.persistence != b.persistence) return a.persistence > b.persistence;
-    if (a.height != b.height) return a.height > b.height;
-    return a.index < b.index;
-  });
-  return out;
-}
-
 // K starting centres: the K most persistent peaks, then midpoints of the widest gaps.
-std::vector<double> initial_centres(const std::vector<Peak>& peaks, int k, int length) {
+std::vector<double> initial_centres(const std::vector<CurvePeak>& peaks, int k, int length) {
   std::vector<double> centres;
   for (int p = 0; p < std::min<int>(k, static_cast<int>(peaks.size())); ++p)
     centres.push_back(peaks[p].index);
@@ -152,10 +94,11 @@ double percentile(std::vector<double> x, double q) {
   return x[k];
 }
 
-Params initial_params(const std::vector<double>& xs, const std::vector<Peak>& peaks, int k,
+Params initial_params(const std::vector<double>& xs, std::vector<double> centres,
                       const Samples& data, const Bounds& bounds, double floor_level) {
   Params p;
-  p.centre = initial_centres(peaks, k, data.length);
+  p.centre = std::move(centres);
+  const int k = p.size();
   const double top = *std::max_element(xs.begin(), xs.end());
   double total = 0.0;
   for (int i = 0; i < k; ++i) {
@@ -456,9 +399,11 @@ Bounds bounds_for(const MixtureOptions& o) {
   return {o.sigma_min, o.sigma_max};
 }
 
-Fit fit_k(const Samples& d, const std::vector<double>& xs, const std::vector<Peak>& peaks, int k,
-          double floor_level, const MixtureOptions& o) {
-  return run_em(d, initial_params(xs, peaks, k, d, bounds_for(o), floor_level), bounds_for(o), o);
+Fit fit_k(const Samples& d, const std::vector<double>& xs, const std::vector<CurvePeak>& peaks,
+          int k, double floor_level, const MixtureOptions& o) {
+  return run_em(
+      d, initial_params(xs, initial_centres(peaks, k, d.length), d, bounds_for(o), floor_level),
+      bounds_for(o), o);
 }
 
 // Continues `fit` to the full tolerance (after a search at options.search_tolerance).
@@ -544,12 +489,11 @@ GaussianMixture fit_whole(std::span<const double> curve, const MixtureOptions& o
   std::vector<double> clamped(curve.begin(), curve.end());
   for (double& v : clamped) v = std::max(v, 0.0);
   const std::vector<double> xs = smooth_gaussian(clamped, options.init_smoothing);
-  const std::vector<Peak> peaks = persistent_peaks(xs);
+  const std::vector<CurvePeak> peaks = persistent_peaks(xs);
   const double floor_level =
       options.floor_percentile > 0.0 ? percentile(xs, options.floor_percentile) : 0.0;
   if (options.components > 0)
     return to_mixture(fit_k(data, xs, peaks, options.components, floor_level, options), data);
-
   const int k_max = automatic_max_components(options, static_cast<int>(peaks.size()), data.length);
   std::vector<MixtureCandidate> candidates;
   Fit best;

@@ -156,8 +156,8 @@ TEST(Analysis, EmBoundariesStayPutUnderNoiseWhileTheBaselineOverSegments) {
   // The speed-minima baseline finds several times more segments than there are movements, and
   // more with more noise.
   const int movements = a->body.boundaries.segment_count();
-  EXPECT_GT(b->baseline.segment_count(), 3 * movements);
-  EXPECT_GT(b->baseline.segment_count(), a->baseline.segment_count());
+  EXPECT_GT(b->baseline.boundaries.segment_count(), 3 * movements);
+  EXPECT_GT(b->baseline.boundaries.segment_count(), a->baseline.boundaries.segment_count());
 }
 
 TEST(Analysis, SegmentFramesAreValidForEveryPerformer) {
@@ -223,7 +223,7 @@ TEST(Analysis, SalsaPairWithTheFollowerMirroredReconstructsExactly) {
   const int segments = r->body.boundaries.segment_count();
   EXPECT_GE(segments, 6);
   EXPECT_LE(segments, 25);
-  EXPECT_GT(r->baseline.segment_count(), 2 * segments);
+  EXPECT_GT(r->baseline.boundaries.segment_count(), 2 * segments);
   EXPECT_LE(r->max_reconstruction_error_rad, 1e-5);
   EXPECT_GT(r->alignments[1].cost, 0.0);
 }
@@ -311,7 +311,7 @@ TEST(Analysis, ThreadsGiveBitForBitTheSerialResult) {
   ASSERT_EQ(s->limbs.size(), 4u);
   ASSERT_EQ(t->limbs.size(), 4u);
   for (size_t l = 0; l < 4; ++l) expect_same_segmentation(s->limbs[l], t->limbs[l]);
-  EXPECT_TRUE(same_bits(s->baseline.position, t->baseline.position));
+  EXPECT_TRUE(same_bits(s->baseline.boundaries.position, t->baseline.boundaries.position));
   EXPECT_EQ(s->warnings, t->warnings);
 }
 

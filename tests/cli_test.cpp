@@ -156,7 +156,8 @@ TEST(Cli, AnalyzeWritesTheDocumentedJson) {
     EXPECT_GT(g["sigma"].get<double>(), 0.0);
     EXPECT_TRUE(g.contains("center"));
   }
-  EXPECT_GT(j["baseline_segment_frames"].size(), j["performers"][0]["segment_frames"].size());
+  EXPECT_GT(j["performers"][0]["baseline_segment_frames"].size(),
+            j["performers"][0]["segment_frames"].size());
   EXPECT_LE(j["max_reconstruction_error_rad"].get<double>(), 1e-5);
   EXPECT_TRUE(j["timings_ms"].contains("total"));
   EXPECT_GT(j["peak_rss_mb"].get<double>(), 0.0);

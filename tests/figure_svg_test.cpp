@@ -152,8 +152,8 @@ TEST(FigureSvg, EveryPanelHasOneLinePerSegmentBoundary) {
   for (size_t b = 0; b < xs.size(); ++b)
     EXPECT_NEAR(xs[b], r.px(a.body.boundaries.position[b]), 0.01);
   // The baseline (speed minima, far more boundaries than the mixture's) as ticks in panel (b).
-  EXPECT_EQ(mixture->with_class("baseline").size(), a.baseline.index.size());
-  EXPECT_GT(a.baseline.index.size(), a.body.boundaries.index.size());
+  EXPECT_EQ(mixture->with_class("baseline").size(), a.baseline.boundaries.index.size());
+  EXPECT_GT(a.baseline.boundaries.index.size(), a.body.boundaries.index.size());
   EXPECT_EQ(root.with_class("segment").size(), a.performers[0].segment_frames.size() +
                                                    a.performers[1].segment_frames.size() +
                                                    a.body.boundaries.position.size());
@@ -273,7 +273,10 @@ Analysis long_analysis(int frames) {
   a.body.boundaries.position.push_back(frames - 1.0);
   a.body.boundaries.index.push_back(frames - 1);
   a.body.mixture.length = frames;
-  for (int f = 0; f < frames; f += 40) a.baseline.index.push_back(f);
+  for (int f = 0; f < frames; f += 40) {
+    a.baseline.boundaries.position.push_back(f);
+    a.baseline.boundaries.index.push_back(f);
+  }
   return a;
 }
 
@@ -286,7 +289,7 @@ TEST(FigureSvg, LongAnalysisStaysSmall) {
   ASSERT_NE(mixture, nullptr);
   EXPECT_EQ(mixture->with_class("gaussian").size(), a.body.mixture.components.size());
   EXPECT_EQ(mixture->with_class("segment").size(), a.body.boundaries.position.size());
-  EXPECT_EQ(mixture->with_class("baseline").size(), a.baseline.index.size());
+  EXPECT_EQ(mixture->with_class("baseline").size(), a.baseline.boundaries.index.size());
   for (const char* id : {"speed-0", "speed-1", "mixture"}) {
     const XmlElement* panel = root.with_id(id);
     ASSERT_NE(panel, nullptr);

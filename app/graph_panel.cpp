@@ -93,7 +93,7 @@ void segment_tooltip(int segment, const std::vector<int>& bounds, double fps, co
 int speed_plot(ImDrawList* draw, const AppState& state, const Analysis& a, int k, ImVec2 lo,
                ImVec2 hi, const Cursor& cursor) {
   const PerformerAnalysis& p = a.performers[static_cast<size_t>(k)];
-  const std::vector<double>& speed = p.velocities.speed;
+  const std::span<const double> speed = a.body.speed_of(k);
   const double top =
       speed.empty() ? 1.0 : std::max(1.0, *std::max_element(speed.begin(), speed.end()));
   const PlotArea area = inset_plot(lo, hi, 0.0, std::max(1, p.motion.frame_count - 1), 0.0, top);

@@ -41,7 +41,6 @@ void BM_GaussianMixture(benchmark::State& state) {
     }
     k = static_cast<int>(m->components.size());
     iterations = m->iterations;
-    for (const MixtureCandidate& c : m->candidates) iterations += c.iterations;
     benchmark::DoNotOptimize(m->log_likelihood);
   }
   state.counters["K"] = k;

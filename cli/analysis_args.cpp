@@ -11,7 +11,9 @@ const char* const kAnalysisUsage =
     "  --mirror K             mirror performer K (counting from 0) left/right; repeatable\n"
     "  --reference K          reference performer (default 0)\n"
     "  --reference-skeleton F normalise link lengths to the skeleton of file F\n"
-    "  --effector E           left_hand (default), right_hand, left_foot, right_foot or all\n"
+    "  --effector E           segment on left_hand (default), right_hand, left_foot, right_foot\n"
+    "                         or all\n"
+    "  --align-on E           align on all (default: both hands and feet) or one of the above\n"
     "  --per-part             segment each limb from its own end effector\n"
     "  --alpha X              DTW discount on the diagonal, 0..1 (default 0.5; 0 = classic DTW)\n"
     "  --beta Y               DTW time tolerance, >= 0 (default 44.4: 15% of the length)\n"
@@ -20,8 +22,8 @@ const char* const kAnalysisUsage =
     "  --smoothing S          velocity smoothing in seconds (default 0.0167)\n";
 
 void add_analysis_args(ArgSpec& spec) {
-  for (const char* o : {"--mirror", "--reference", "--reference-skeleton", "--effector", "--alpha",
-                        "--beta", "--band", "--segments", "--smoothing"})
+  for (const char* o : {"--mirror", "--reference", "--reference-skeleton", "--effector",
+                        "--align-on", "--alpha", "--beta", "--band", "--segments", "--smoothing"})
     spec.value_options.insert(o);
   spec.flags.insert("--per-part");
 }
@@ -40,21 +42,22 @@ bool read_number(const Args& args, const std::string& name, double& out, std::st
   return true;
 }
 
-bool read_effector(const Args& args, AnalysisOptions& o, std::string& error) {
-  auto e = args.value("--effector");
+// Reads the effector option `name` (a limb or "all") into `out` when it is given.
+bool read_effector(const Args& args, const std::string& name, std::vector<BodyPart>& out,
+                   std::string& error) {
+  auto e = args.value(name);
   if (!e) return true;
   if (*e == "all") {
-    o.effectors = {kLimbParts.begin(), kLimbParts.end()};
+    out = {kLimbParts.begin(), kLimbParts.end()};
     return true;
   }
   BodyPart part{};
   if (!parse_body_part(*e, part) ||
       std::find(kLimbParts.begin(), kLimbParts.end(), part) == kLimbParts.end()) {
-    error =
-        "--effector must be left_hand, right_hand, left_foot, right_foot or all, got '" + *e + "'";
+    error = name + " must be left_hand, right_hand, left_foot, right_foot or all, got '" + *e + "'";
     return false;
   }
-  o.effectors = {part};
+  out = {part};
   return true;
 }
 
@@ -110,7 +113,9 @@ std::optional<AnalysisOptions> analysis_options(const Args& args, int count, std
     }
     o.reference_skeleton = m->skeleton;
   }
-  if (!read_effector(args, o, error)) return std::nullopt;
+  if (!read_effector(args, "--effector", o.effectors, error) ||
+      !read_effector(args, "--align-on", o.alignment_effectors, error))
+    return std::nullopt;
   o.per_part = args.flags.count("--per-part") > 0;
   double band = -1;
   if (!read_number(args, "--alpha", o.dtw.alpha, error) ||

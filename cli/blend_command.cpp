@@ -74,6 +74,7 @@ std::optional<AnalysisOptions> merged_options(const Args& args, const Session* s
   if (args.has("--mirror")) o.mirrored = given->mirrored;
   if (args.has("--reference")) o.reference = given->reference;
   if (args.has("--effector")) o.effectors = given->effectors;
+  if (args.has("--align-on")) o.alignment_effectors = given->alignment_effectors;
   if (args.has("--per-part")) o.per_part = true;
   if (args.has("--alpha")) o.dtw.alpha = given->dtw.alpha;
   if (args.has("--beta")) o.dtw.beta = given->dtw.beta;

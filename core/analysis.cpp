@@ -104,6 +104,7 @@ Status validate_options(int count, const AnalysisOptions& o) {
                    "cannot mirror performer " + std::to_string(k) + ": there are " +
                        std::to_string(count) + " performers (counting from 0)"};
   if (o.effectors.empty() && !o.per_part) return Error{"", 0, "no end effector chosen"};
+  if (o.alignment_effectors.empty()) return Error{"", 0, "no end effector to align on"};
   if (!(o.dtw.alpha >= 0.0 && o.dtw.alpha <= 1.0)) return Error{"", 0, "alpha must lie in [0, 1]"};
   if (!(o.dtw.beta >= 0.0) || !std::isfinite(o.dtw.beta))
     return Error{"", 0, "beta must be a finite number >= 0"};
@@ -191,7 +192,8 @@ Result<std::vector<PerformerAnalysis>> prepare(std::vector<NamedMotion>& inputs,
   return out;
 }
 
-std::vector<BodyPart> alignment_effectors(const AnalysisOptions& o) {
+// The effectors whose summed speed the body's list segments: all four limbs in per-part mode.
+std::vector<BodyPart> body_effectors(const AnalysisOptions& o) {
   if (o.per_part) return {kLimbParts.begin(), kLimbParts.end()};
   return o.effectors;
 }
@@ -201,7 +203,8 @@ MixtureOptions scaled_mixture(const MixtureOptions& m, double fps) {
   MixtureOptions out = m;
   const double scale = fps / 120.0;
   out.sigma_min = std::max(0.5, m.sigma_min * scale);
-  out.sigma_max = std::max(out.sigma_min, m.sigma_max * scale);
+  out.sigma_max = m.sigma_max > 0.0 ? std::max(out.sigma_min, m.sigma_max * scale) : 0.0;
+  out.init_smoothing = m.init_smoothing * scale;
   return out;
 }
 
@@ -212,6 +215,16 @@ std::vector<double> timeline_speed(const Timeline& t,
   for (int s = 0; s < t.length(); ++s)
     for (int k = 0; k < t.performers; ++k) out[s] += speeds[k][t.frame(s, k)];
   return out;
+}
+
+// Every performer's stop frames at `boundaries`, with and without repeats.
+void stop_frames_of(const Timeline& timeline, const SegmentBoundaries& boundaries,
+                    const std::vector<int>& frame_counts, std::vector<std::vector<int>>& stops,
+                    std::vector<std::vector<int>>& unique) {
+  stops = timeline_stop_frames(timeline, boundaries, frame_counts);
+  unique.resize(stops.size());
+  for (size_t k = 0; k < stops.size(); ++k)
+    unique[k] = unique_stop_frames(stops[k], frame_counts[k] - 1);
 }
 
 Result<TimelineSegmentation> segment_timeline(const Timeline& timeline,
@@ -226,7 +239,8 @@ Result<TimelineSegmentation> segment_timeline(const Timeline& timeline,
   if (!mixture) return mixture.error();
   seg.mixture = std::move(mixture.value());
   seg.boundaries = segment_by_mixture(seg.mixture, o.segmentation);
-  seg.performer_frames = boundary_frames(timeline, seg.boundaries, frame_counts);
+  stop_frames_of(timeline, seg.boundaries, frame_counts, seg.stop_frames, seg.performer_frames);
+  seg.performer_speed = speeds;
   return seg;
 }
 
@@ -239,17 +253,28 @@ BaselineSegmentation baseline_segmentation(const Timeline& timeline,
   minima.smoothing_sigma = o.smoothing_s * fps;
   minima.min_separation = static_cast<int>(std::lround(o.min_separation_s * fps));
   b.boundaries = segment_by_speed_minima(speed_curve, minima);
-  b.performer_frames = boundary_frames(timeline, b.boundaries, frame_counts);
+  std::vector<std::vector<int>> stops;
+  stop_frames_of(timeline, b.boundaries, frame_counts, stops, b.performer_frames);
   return b;
 }
 
-// Speeds of one effector set for every performer.
+// Speeds of one effector set for every performer: from the alignment velocities when they hold
+// every effector of the set (the same numbers, without a second pass of forward kinematics).
 std::vector<std::vector<double>> performer_speeds(const std::vector<PerformerAnalysis>& ps,
                                                   const std::vector<BodyPart>& effectors,
                                                   const VelocityOptions& v) {
   std::vector<std::vector<double>> out;
-  for (const PerformerAnalysis& p : ps)
-    out.push_back(normalised_effector_speed(p.motion, p.map, effectors, v));
+  for (const PerformerAnalysis& p : ps) {
+    std::vector<int> subset;
+    for (BodyPart part : effectors) {
+      const auto it = std::find(p.velocities.parts.begin(), p.velocities.parts.end(), part);
+      if (it == p.velocities.parts.end()) break;
+      subset.push_back(static_cast<int>(it - p.velocities.parts.begin()));
+    }
+    out.push_back(subset.size() == effectors.size()
+                      ? subset_speed(p.velocities, subset, v)
+                      : normalised_effector_speed(p.motion, p.map, effectors, v));
+  }
   return out;
 }
 
@@ -341,27 +366,35 @@ Timeline merge_paths(const std::vector<std::vector<DtwStep>>& paths, int referen
   return t;
 }
 
-std::vector<std::vector<int>> boundary_frames(const Timeline& timeline,
-                                              const SegmentBoundaries& boundaries,
-                                              const std::vector<int>& frame_counts) {
+std::vector<std::vector<int>> timeline_stop_frames(const Timeline& timeline,
+                                                   const SegmentBoundaries& boundaries,
+                                                   const std::vector<int>& frame_counts) {
   std::vector<std::vector<int>> out(timeline.performers);
   const int last_step = timeline.length() - 1;
+  const size_t count = std::max<size_t>(boundaries.position.size(), 2);
   for (int k = 0; k < timeline.performers; ++k) {
     const int last = frame_counts[k] - 1;
     std::vector<int>& f = out[k];
-    f.push_back(0);
-    for (double pos : boundaries.position) {
-      const double p = std::clamp(pos, 0.0, static_cast<double>(last_step));
+    f.assign(count, 0);
+    f.back() = last;
+    for (size_t b = 1; b + 1 < count; ++b) {
+      const double p = std::clamp(boundaries.position[b], 0.0, static_cast<double>(last_step));
       const int s0 = static_cast<int>(std::floor(p));
       const int s1 = std::min(s0 + 1, last_step);
       const double w = p - s0;
       const double frame = (1.0 - w) * timeline.frame(s0, k) + w * timeline.frame(s1, k);
-      const int rounded = static_cast<int>(std::lround(frame));
-      if (rounded > f.back() && rounded < last) f.push_back(rounded);
+      f[b] = std::clamp(static_cast<int>(std::lround(frame)), f[b - 1], last);
     }
-    if (last > 0) f.push_back(last);
   }
   return out;
+}
+
+std::vector<int> unique_stop_frames(const std::vector<int>& stops, int last) {
+  std::vector<int> f = {0};
+  for (int frame : stops)
+    if (frame > f.back() && frame < last) f.push_back(frame);
+  if (last > 0) f.push_back(last);
+  return f;
 }
 
 Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions& o) {
@@ -378,11 +411,12 @@ Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions&
   a.fps = a.performers[o.reference].motion.fps();
   clock.lap("prepare", 0.15);
 
-  const std::vector<BodyPart> effectors = alignment_effectors(o);
+  const std::vector<BodyPart>& effectors = o.alignment_effectors;
   Status velocities = for_each_index(k_count, threads, [&](int k) -> Status {
     PerformerAnalysis& p = a.performers[k];
-    if (Status s = validate_effectors(p.motion, p.map, effectors, o.velocity); !s)
-      return Error{p.name, 0, s.error().what()};
+    for (const std::vector<BodyPart>& set : {effectors, body_effectors(o)})
+      if (Status s = validate_effectors(p.motion, p.map, set, o.velocity); !s)
+        return Error{p.name, 0, s.error().what()};
     p.velocities = effector_velocities(p.motion, p.map, effectors, o.velocity);
     return Ok{};
   });
@@ -412,23 +446,17 @@ Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions&
 
   a.timeline = merge_paths(paths, o.reference, a.performers[o.reference].motion.frame_count);
   std::vector<int> frame_counts;
-  std::vector<std::vector<double>> speeds;
-  for (const PerformerAnalysis& p : a.performers) {
-    frame_counts.push_back(p.motion.frame_count);
-    speeds.push_back(p.velocities.speed);
-  }
+  for (const PerformerAnalysis& p : a.performers) frame_counts.push_back(p.motion.frame_count);
   // List 0: the whole body; then, in per-part mode, one per limb. Independent of each other.
   const int lists = o.per_part ? 1 + static_cast<int>(kLimbParts.size()) : 1;
   std::vector<TimelineSegmentation> segmentations(static_cast<size_t>(lists));
   // Threads left over from the lists fit the windows of a long curve.
   const int window_threads = std::max(1, threads / lists);
   Status segmented = for_each_index(lists, threads, [&](int list) -> Status {
-    auto seg = list == 0 ? segment_timeline(a.timeline, speeds, effectors, frame_counts, o, a.fps,
-                                            window_threads)
-                         : segment_timeline(
-                               a.timeline,
-                               performer_speeds(a.performers, {kLimbParts[list - 1]}, o.velocity),
-                               {kLimbParts[list - 1]}, frame_counts, o, a.fps, window_threads);
+    const std::vector<BodyPart> parts =
+        list == 0 ? body_effectors(o) : std::vector<BodyPart>{kLimbParts[list - 1]};
+    auto seg = segment_timeline(a.timeline, performer_speeds(a.performers, parts, o.velocity),
+                                parts, frame_counts, o, a.fps, window_threads);
     if (!seg) return seg.error();
     segmentations[list] = std::move(seg.value());
     return Ok{};

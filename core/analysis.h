@@ -21,6 +21,7 @@
 #include <array>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -45,10 +46,14 @@ struct NamedMotion {
 inline constexpr std::array<BodyPart, 4> kLimbParts = {BodyPart::LeftHand, BodyPart::RightHand,
                                                        BodyPart::LeftFoot, BodyPart::RightFoot};
 
-// The mixture options analyze() uses by default (MixtureOptions with sigma_min = 6).
+// The mixture options analyze() uses by default, in samples at 120 Hz (scaled to the analysis
+// frame rate): the narrowest Gaussian has sigma 3 samples (25 ms, a bell 60 ms wide at half
+// height: the wave strokes of the Bandai takes last about 200 ms, a capture spike less), the
+// peaks are found on the curve smoothed by 2 samples (17 ms, the velocities' own smoothing).
 inline MixtureOptions default_analysis_mixture() {
   MixtureOptions m;
-  m.sigma_min = 6.0;
+  m.sigma_min = 3.0;
+  m.init_smoothing = 2.0;
   return m;
 }
 
@@ -73,16 +78,21 @@ struct AnalysisOptions {
   // Normalise link lengths to this skeleton (joints matched by name) instead of the reference
   // performer's own.
   std::optional<Skeleton> reference_skeleton;
-  // End effectors whose velocities align and segment the performances (the paper: left hand).
+  // End effectors whose body-frame velocities align the performances by DTW (NOTES "Analysis" 2
+  // and 3: both hands and both feet). All four by default (issue 12): on the salsa pair, whose
+  // dancers' left hands do different things, the DTW of the left hands alone moved by 20 to 29
+  // frames RMS when one dancer was time-warped or the pair resampled to 30 Hz, by 1 to 8 frames
+  // on all four (kosei-cli stability variants, alignment_rms_frames).
+  std::vector<BodyPart> alignment_effectors = {kLimbParts.begin(), kLimbParts.end()};
+  // End effectors whose summed speed is segmented (the paper: the left hand).
   std::vector<BodyPart> effectors = {BodyPart::LeftHand};
-  // Per-part mode: align on all four limbs, and segment each limb from its own end effector
-  // (the torso and root use the segmentation of all four together).
+  // Per-part mode: segment each limb from its own end effector (the torso and root use the
+  // segmentation of all four together).
   bool per_part = false;
   VelocityOptions velocity;
   DtwOptions dtw;
-  // sigma_min / sigma_max are given for 120 Hz and scaled to the analysis frame rate. The
-  // narrowest Gaussian is 6 samples (50 ms at 120 Hz): no human movement is shorter, so a narrower
-  // one could only fit a capture spike.
+  // sigma_min, sigma_max and init_smoothing are given for 120 Hz and scaled to the analysis
+  // frame rate (default_analysis_mixture()).
   MixtureOptions mixture = default_analysis_mixture();
   MixtureSegmentOptions segmentation;
   BaselineOptions baseline;
@@ -106,7 +116,7 @@ struct PerformerAnalysis {
   bool mirrored = false;
   Motion motion;  // prepared: mirrored, resampled, normalised, placed on the floor
   BodyMap map;
-  EffectorVelocities velocities;  // of the alignment effectors
+  EffectorVelocities velocities;  // of the alignment effectors (AnalysisOptions)
   // Stop frames of the whole body (the main segmentation), strictly increasing, 0 first and
   // motion.frame_count - 1 last.
   std::vector<int> segment_frames;
@@ -130,18 +140,30 @@ struct Timeline {
 
 // A segmentation of the timeline from one speed curve.
 struct TimelineSegmentation {
-  std::vector<BodyPart> effectors;  // whose speeds were summed
-  std::vector<double> speed_curve;  // summed normalised speed per timeline step
+  std::vector<BodyPart> effectors;                   // whose speeds were summed
+  std::vector<std::vector<double>> performer_speed;  // [k]: their normalised speed, k's frames
+  std::vector<double> speed_curve;                   // summed normalised speed per timeline step
   GaussianMixture mixture;
-  SegmentBoundaries boundaries;                    // in timeline steps
-  std::vector<std::vector<int>> performer_frames;  // [k]: boundaries as frames of performer k
+  SegmentBoundaries boundaries;  // in timeline steps
+  // [k][b]: performer k's stop frame at boundary b (every boundary, 0 first and the last frame
+  // last, non-decreasing: a boundary that lands on the previous one's frame repeats it), mapped
+  // through the timeline (timeline_stop_frames()).
+  std::vector<std::vector<int>> stop_frames;
+  // [k]: stop_frames[k] without repeats, strictly increasing.
+  std::vector<std::vector<int>> performer_frames;
+
+  // performer_speed[k], or no samples when there is none (a hand-built segmentation).
+  std::span<const double> speed_of(int k) const {
+    if (k < 0 || k >= static_cast<int>(performer_speed.size())) return {};
+    return performer_speed[static_cast<size_t>(k)];
+  }
 };
 
 // The earlier method (paper section 2.1, speed minima) on the same summed, aligned curve as the
 // mixture: a fair baseline to compare the mixture's boundaries with.
 struct BaselineSegmentation {
   SegmentBoundaries boundaries;                    // in timeline steps
-  std::vector<std::vector<int>> performer_frames;  // [k]: boundaries as frames of performer k
+  std::vector<std::vector<int>> performer_frames;  // [k]: as TimelineSegmentation's
 };
 
 struct StageTiming {
@@ -178,9 +200,15 @@ Timeline merge_paths(const std::vector<std::vector<DtwStep>>& paths, int referen
                      int reference_frames);
 
 // Frames of every performer at each boundary of `boundaries` (timeline steps, possibly
-// fractional), made strictly increasing, starting at 0 and ending at the performer's last frame.
-std::vector<std::vector<int>> boundary_frames(const Timeline& timeline,
-                                              const SegmentBoundaries& boundaries,
-                                              const std::vector<int>& frame_counts);
+// fractional, linear between the steps around it, rounded): [k][b] for every boundary, 0 first
+// and the performer's last frame last, non-decreasing (a frame below the previous one's is
+// raised to it).
+std::vector<std::vector<int>> timeline_stop_frames(const Timeline& timeline,
+                                                   const SegmentBoundaries& boundaries,
+                                                   const std::vector<int>& frame_counts);
+
+// One performer's stop frames (non-decreasing, as above) without repeats: strictly increasing,
+// 0 first and `last` last (interior frames equal to 0 or `last` are dropped).
+std::vector<int> unique_stop_frames(const std::vector<int>& stops, int last);
 
 }  // namespace kosei

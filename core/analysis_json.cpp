@@ -67,6 +67,10 @@ nlohmann::ordered_json analysis_json(const Analysis& a, const AnalysisJsonOption
   const bool per_part = !a.limbs.empty();
   j["reference"] = a.reference;
   j["fps"] = a.fps;
+  nlohmann::ordered_json aligned = nlohmann::ordered_json::array();
+  if (!a.performers.empty())
+    for (BodyPart p : a.performers[0].velocities.parts) aligned.push_back(body_part_name(p));
+  j["alignment_effectors"] = aligned;
   j["performers"] = nlohmann::ordered_json::array();
   for (size_t k = 0; k < a.performers.size(); ++k)
     j["performers"].push_back(

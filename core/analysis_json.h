@@ -18,8 +18,8 @@ struct AnalysisJsonOptions {
 // null for the reference), timeline_length, speed_curve, gaussians [{weight (the amplitude w of
 // w exp(-(t-c)^2 / 2 sigma^2), curve units), mixing_weight, center, sigma}] in timeline (path
 // index) units, segment_boundaries (timeline units), limbs (per-part mode),
-// baseline_segment_boundaries (timeline units) and baseline_segment_count, max_reconstruction_error_rad,
-// warnings, timings_ms (optional).
+// baseline_segment_boundaries (timeline units) and baseline_segment_count,
+// max_reconstruction_error_rad, warnings, timings_ms (optional).
 nlohmann::ordered_json analysis_json(const Analysis& analysis, const AnalysisJsonOptions& o = {});
 
 }  // namespace kosei

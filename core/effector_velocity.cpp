@@ -37,6 +37,12 @@ bool options_valid(const VelocityOptions& o, std::string& problem) {
   return problem.empty();
 }
 
+// The normalisation scale of a raw summed speed: its percentile, or 1 when that is 0.
+double speed_scale(const std::vector<double>& raw, const VelocityOptions& o) {
+  const double p = percentile(raw, o.percentile);
+  return p > 0.0 ? p : 1.0;
+}
+
 }  // namespace
 
 double percentile(std::span<const double> values, double p) {
@@ -144,6 +150,7 @@ EffectorVelocities effector_velocities(const Motion& motion, const BodyMap& map,
 
   out.frames = frames;
   out.effectors = n;
+  out.parts.assign(effectors.begin(), effectors.end());
   out.velocities.resize(all.size());
   std::vector<Vec3> track(frames);
   for (int e = 0; e < n; ++e) {
@@ -157,8 +164,7 @@ EffectorVelocities effector_velocities(const Motion& motion, const BodyMap& map,
   std::vector<double> raw(frames, 0.0);
   for (int f = 0; f < frames; ++f)
     for (int e = 0; e < n; ++e) raw[f] += out.velocities[static_cast<size_t>(f) * n + e].norm();
-  const double p = percentile(raw, options.percentile);
-  out.scale = p > 0.0 ? p : 1.0;
+  out.scale = speed_scale(raw, options);
 
   out.features.resize(static_cast<size_t>(frames) * n * 3);
   out.speed.resize(frames);
@@ -176,6 +182,16 @@ EffectorVelocities effector_velocities(const Motion& motion, const BodyMap& map,
     }
   }
   return out;
+}
+
+std::vector<double> subset_speed(const EffectorVelocities& v, std::span<const int> subset,
+                                 const VelocityOptions& options) {
+  std::vector<double> raw(static_cast<size_t>(v.frames), 0.0);
+  for (int f = 0; f < v.frames; ++f)
+    for (int e : subset) raw[f] += v.velocities[static_cast<size_t>(f) * v.effectors + e].norm();
+  const double scale = speed_scale(raw, options);
+  for (double& s : raw) s = std::min(s / scale, options.outlier_factor);
+  return raw;
 }
 
 std::vector<double> effector_features(const Motion& motion, const BodyMap& map,

@@ -83,6 +83,7 @@ EffectorTrack effector_track(const Motion& motion, const BodyMap& map, int joint
 struct EffectorVelocities {
   int frames = 0;
   int effectors = 0;
+  std::vector<BodyPart> parts;  // the effectors, in order
   // Raw body-frame velocities, units per second, frames x effectors (frame-major).
   std::vector<Vec3> velocities;
   // Normalised, outlier-clamped velocities, row-major frames x (3 * effectors): frame f holds
@@ -103,6 +104,12 @@ struct EffectorVelocities {
 EffectorVelocities effector_velocities(const Motion& motion, const BodyMap& map,
                                        std::span<const BodyPart> effectors,
                                        const VelocityOptions& options = {});
+
+// The normalised speed of the effectors `subset` (indices into v.parts, each once) of `v`,
+// bit for bit effector_velocities(...) of those effectors alone with the same options: the raw
+// velocities of every effector are computed independently of the others.
+std::vector<double> subset_speed(const EffectorVelocities& v, std::span<const int> subset,
+                                 const VelocityOptions& options = {});
 
 // effector_velocities().features: frames x (3 * effectors), empty when invalid.
 std::vector<double> effector_features(const Motion& motion, const BodyMap& map,

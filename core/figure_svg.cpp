@@ -215,7 +215,7 @@ int segments_of(const std::vector<int>& frames) {
 // (a) Performer k's effector speed over its own frames, with its stop frames.
 void speed_panel(SvgDocument& doc, const Analysis& a, int k, const Box& box, const Style& s) {
   const PerformerAnalysis& p = a.performers[static_cast<size_t>(k)];
-  const std::vector<double>& speed = p.velocities.speed;
+  const std::span<const double> speed = a.body.speed_of(k);
   const double top =
       std::max(1.0, speed.empty() ? 1.0 : 1.05 * *std::max_element(speed.begin(), speed.end()));
   const PlotRect r = inset(box, std::max(1, p.motion.frame_count - 1) * s.frame_scale, top);

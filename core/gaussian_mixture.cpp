@@ -395,24 +395,31 @@ double bic(const Fit& fit, const Samples& d) {
   return -2.0 * fit.log_likelihood + free * std::log(d.sample_size);
 }
 
-Bounds bounds_for(const MixtureOptions& o) {
-  return {o.sigma_min, o.sigma_max};
+// The sigma bounds of a curve of `length` samples (sigma_max 0: at most the curve's length).
+Bounds bounds_for(const MixtureOptions& o, int length) {
+  return {o.sigma_min, o.sigma_max > 0.0 ? o.sigma_max : std::max(o.sigma_min, 1.0 * length)};
+}
+
+// The starting centres of automatic K: every clear peak of xs (MixtureOptions), in order; the
+// highest peak when none is clear.
+std::vector<double> clear_peak_centres(const std::vector<double>& xs,
+                                       const std::vector<CurvePeak>& peaks,
+                                       const MixtureOptions& o) {
+  const double level = percentile(xs, 0.95);
+  std::vector<double> centres;
+  for (const CurvePeak& p : peaks)
+    if (p.persistence >= o.clear_relative * p.height && p.persistence >= o.clear_absolute * level)
+      centres.push_back(p.index);
+  if (centres.empty()) centres.push_back(peaks.front().index);
+  std::sort(centres.begin(), centres.end());
+  return centres;
 }
 
 Fit fit_k(const Samples& d, const std::vector<double>& xs, const std::vector<CurvePeak>& peaks,
           int k, double floor_level, const MixtureOptions& o) {
-  return run_em(
-      d, initial_params(xs, initial_centres(peaks, k, d.length), d, bounds_for(o), floor_level),
-      bounds_for(o), o);
-}
-
-// Continues `fit` to the full tolerance (after a search at options.search_tolerance).
-Fit refine(const Samples& d, Fit fit, const MixtureOptions& o) {
-  MixtureOptions rest = o;
-  rest.max_iterations = std::max(1, o.max_iterations - fit.iterations);
-  Fit more = run_em(d, std::move(fit.params), bounds_for(o), rest);
-  more.iterations += fit.iterations;
-  return more;
+  const Bounds bounds = bounds_for(o, d.length);
+  return run_em(d, initial_params(xs, initial_centres(peaks, k, d.length), d, bounds, floor_level),
+                bounds, o);
 }
 
 GaussianMixture to_mixture(const Fit& fit, const Samples& d) {
@@ -441,22 +448,23 @@ std::string validate(std::span<const double> curve, const MixtureOptions& o) {
   for (std::size_t t = 0; t < curve.size(); ++t)
     if (!std::isfinite(curve[t]))
       return "Gaussian mixture: non-finite value at sample " + std::to_string(t);
-  if (o.components < 0 || o.max_components < 0)
-    return "Gaussian mixture: the number of components must be >= 0";
+  if (o.components < 0) return "Gaussian mixture: the number of components must be >= 0";
   if (o.components > static_cast<int>(curve.size()))
     return "Gaussian mixture: more components (" + std::to_string(o.components) + ") than samples";
   if (!(o.init_smoothing >= 0.0) || !std::isfinite(o.init_smoothing))
     return "Gaussian mixture: init_smoothing must be finite and >= 0";
   if (!(o.sigma_min > 0.0) || !std::isfinite(o.sigma_min))
     return "Gaussian mixture: sigma_min must be > 0";
-  if (!(o.sigma_max >= o.sigma_min) || !std::isfinite(o.sigma_max))
-    return "Gaussian mixture: sigma_max must be finite and >= sigma_min";
-  if (!(o.tolerance >= 0.0) || !(o.search_tolerance >= 0.0) || o.max_iterations < 1)
+  if (!(o.sigma_max == 0.0 || o.sigma_max >= o.sigma_min) || !std::isfinite(o.sigma_max))
+    return "Gaussian mixture: sigma_max must be 0 (no bound) or finite and >= sigma_min";
+  if (!(o.clear_relative >= 0.0 && o.clear_relative <= 1.0) || !(o.clear_absolute >= 0.0) ||
+      !std::isfinite(o.clear_absolute))
+    return "Gaussian mixture: clear_relative must lie in [0, 1] and clear_absolute be >= 0";
+  if (!(o.tolerance >= 0.0) || o.max_iterations < 1)
     return "Gaussian mixture: tolerances must be >= 0 and max_iterations >= 1";
   if (!(o.floor_percentile >= 0.0 && o.floor_percentile <= 1.0))
     return "Gaussian mixture: floor_percentile must lie in [0, 1]";
-  if (!(o.sample_size >= 0.0) || o.patience < 1)
-    return "Gaussian mixture: sample_size must be >= 0 and patience >= 1";
+  if (!(o.sample_size >= 0.0)) return "Gaussian mixture: sample_size must be >= 0";
   if (o.window_length != 0 && o.window_length < 64)
     return "Gaussian mixture: window_length must be 0 or >= 64";
   return {};
@@ -470,12 +478,6 @@ Samples weighted_samples(std::span<const double> curve, const MixtureOptions& o)
   d.w.resize(curve.size());
   for (int t = 0; t < d.length; ++t) d.w[t] = d.mass > 0.0 ? std::max(curve[t], 0.0) / d.mass : 0.0;
   return d;
-}
-
-int automatic_max_components(const MixtureOptions& o, int peak_count, int length) {
-  if (o.max_components > 0) return o.max_components;
-  const int by_width = static_cast<int>(length / (4.0 * o.sigma_min));
-  return std::max(1, std::min({peak_count + 3, by_width, 100}));
 }
 
 // fit_gaussian_mixture() of the whole curve, after validation.
@@ -494,26 +496,10 @@ GaussianMixture fit_whole(std::span<const double> curve, const MixtureOptions& o
       options.floor_percentile > 0.0 ? percentile(xs, options.floor_percentile) : 0.0;
   if (options.components > 0)
     return to_mixture(fit_k(data, xs, peaks, options.components, floor_level, options), data);
-  const int k_max = automatic_max_components(options, static_cast<int>(peaks.size()), data.length);
-  std::vector<MixtureCandidate> candidates;
-  Fit best;
-  double best_bic = std::numeric_limits<double>::infinity();
-  int best_k = 0;
-  MixtureOptions search = options;
-  search.tolerance = std::max(options.tolerance, options.search_tolerance);
-  for (int k = 1; k <= k_max && k - best_k <= options.patience; ++k) {
-    Fit fit = fit_k(data, xs, peaks, k, floor_level, search);
-    const double score = bic(fit, data);
-    candidates.push_back({k, fit.log_likelihood, score, fit.iterations, fit.converged});
-    if (score < best_bic) {
-      best_bic = score;
-      best_k = k;
-      best = std::move(fit);
-    }
-  }
-  GaussianMixture m = to_mixture(refine(data, std::move(best), options), data);
-  m.candidates = std::move(candidates);
-  return m;
+  const Bounds bounds = bounds_for(options, data.length);
+  const std::vector<double> centres = clear_peak_centres(xs, peaks, options);
+  return to_mixture(
+      run_em(data, initial_params(xs, centres, data, bounds, floor_level), bounds, options), data);
 }
 
 // The windows of a windowed fit: start[i] of each window of `length` samples, and cut[i], the
@@ -588,6 +574,7 @@ GaussianMixture fit_windowed(std::span<const double> curve, const MixtureOptions
   });
   GaussianMixture m;
   m.length = static_cast<int>(curve.size());
+  m.windows = n;
   for (double v : curve) m.mass += std::max(v, 0.0);
   double floor_sum = 0.0;
   for (int i = 0; i < n; ++i) {

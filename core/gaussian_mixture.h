@@ -35,19 +35,19 @@ struct GaussianComponent {
 
 // Parameters of fit_gaussian_mixture().
 struct MixtureOptions {
-  // Number of Gaussians K; 0 chooses it automatically (see fit_gaussian_mixture()).
+  // Number of Gaussians K; 0 chooses it automatically: one per clear peak (see
+  // fit_gaussian_mixture()).
   int components = 0;
-  // Largest K the automatic choice tries; 0 = number of persistent peaks of the smoothed curve
-  // plus 3, at most L / (4 sigma_min) and 100.
-  int max_components = 0;
-  // Bounds on every sigma, in samples, so that one wide component cannot swallow narrow ones.
-  // The bounds do not depend on K, so that the BIC compares every K under the same model and the
-  // number of components grows with the length of the curve. The default upper bound suits
-  // 120 Hz capture: 40 samples is a bell 94 samples wide at half height, about 0.6 s of frames
-  // along a warping path (1.2-1.6 path samples per frame); scale it with the frame rate.
-  // Requires 0 < sigma_min <= sigma_max.
+  // A clear peak of the smoothed curve rises above its saddle (its persistence) by at least
+  // clear_relative of its own height and by at least clear_absolute times the 95th percentile of
+  // the smoothed curve. Both are ratios, so the choice does not depend on the curve's units, its
+  // length, its sampling rate or its tempo.
+  double clear_relative = 0.3;
+  double clear_absolute = 0.25;
+  // Bounds on every sigma, in samples: sigma_min > 0, and sigma_max >= sigma_min or 0 for no
+  // upper bound (the default: a movement may last as long as it does).
   double sigma_min = 2.0;
-  double sigma_max = 40.0;
+  double sigma_max = 0.0;
   // The floor b is this percentile (0..1) of the smoothed curve (at most half of the mass);
   // 0 = no floor.
   double floor_percentile = 0.05;
@@ -56,31 +56,15 @@ struct MixtureOptions {
   // more than 1e-12; otherwise after max_iterations (converged = false).
   double tolerance = 1e-10;
   int max_iterations = 10000;
-  // The automatic choice compares the K with this (looser) tolerance, then continues the chosen
-  // fit to `tolerance`.
-  double search_tolerance = 1e-7;
   // Gaussian smoothing (sigma in samples) of the curve before its peaks are located.
   double init_smoothing = 2.0;
-  // n of the BIC; 0 = L (the curve read as a histogram of L samples).
+  // n of the BIC reported with the fit; 0 = L (the curve read as a histogram of L samples).
   double sample_size = 0.0;
-  // The automatic choice stops after this many K in a row without a better BIC.
-  int patience = 3;
   // Automatic K on a curve longer than this many samples is fitted in overlapping windows (see
-  // fit_gaussian_mixture()); 0 = never. The default, 2048 samples (17 s at 120 Hz, ~20 movements),
-  // keeps takes of up to about 14 s on the whole-curve fit (the 10 s salsa pair: 1,431 steps),
-  // keeps each window's search well below the component cap, and leaves every cut at least
-  // 128 samples (3 default sigma_max) inside both windows; the cost of a windowed fit grows
-  // with L * window_length. Requires 0 or >= 64.
-  int window_length = 2048;
-};
-
-// One K tried by the automatic choice.
-struct MixtureCandidate {
-  int components = 0;
-  double log_likelihood = 0.0;
-  double bic = 0.0;
-  int iterations = 0;
-  bool converged = false;
+  // fit_gaussian_mixture()); 0 = never. The default, 8192 samples (68 s at 120 Hz), keeps every
+  // take of ordinary length, slowed down three times, on the whole-curve fit, and bounds the cost
+  // and the iterations of one EM run on hour-long timelines. Requires 0 or >= 64.
+  int window_length = 8192;
 };
 
 // A fitted mixture.
@@ -93,42 +77,46 @@ struct GaussianMixture {
   // n * sum_t (x(t) / W) log p(t), with n the BIC sample size; 0 for a zero curve.
   double log_likelihood = 0.0;
   double bic = 0.0;       // -2 log_likelihood + (3K - 1) log n
-  int iterations = 0;     // EM steps of this fit (automatic K: including its search run)
-  bool converged = true;  // false when max_iterations stopped EM
-  std::vector<MixtureCandidate> candidates;  // automatic choice: every K tried, in order
+  int iterations = 0;     // EM steps of this fit (windowed: summed over the windows)
+  bool converged = true;  // false when max_iterations stopped EM (windowed: in some window)
+  int windows = 1;        // curves fitted: 1, or the number of windows of a windowed fit
 };
 
 // Fits the mixture to `curve` (L >= 1 finite values; negative values count as 0).
 //
 // Initialisation: the curve is smoothed (init_smoothing) and its local maxima ranked by
-// persistence (height above the saddle where they merge with a higher peak); K components start
-// at the K most persistent peaks (further ones, if K exceeds the peaks, at the midpoints of the
-// widest gaps), with sigma from the half-height width and weights from the peak heights.
-// EM then runs to convergence with sigma clamped to [sigma_min, sigma_max] in every M step,
-// accelerated by SQUAREM extrapolation (kept only when it does not lose likelihood); each
-// component is evaluated within 9 sigma of its centre (beyond, it is below 3e-18 of its peak).
+// persistence (height above the saddle where they merge with a higher peak, curve_peaks.h).
+// Automatic K starts one component at every clear peak (see MixtureOptions); a given K starts at
+// the K most persistent peaks (further ones, if K exceeds the peaks, at the midpoints of the
+// widest gaps). Sigma starts from the half-height width, weights from the peak heights. EM then
+// runs to convergence with sigma clamped to [sigma_min, sigma_max] in every M step, accelerated
+// by SQUAREM extrapolation (kept only when it does not lose likelihood); each component is
+// evaluated within 9 sigma of its centre (beyond, it is below 3e-18 of its peak).
 //
-// Automatic K: K = 1, 2, ... are fitted in turn and the one with the lowest BIC is kept (ties:
-// the smaller K); the search stops after `patience` K without improvement or at max_components.
-// Why the BIC with fixed sigma bounds: counting peaks depends on the smoothing (4 to 49 on the
-// same 10 s of salsa), whereas this choice gives 13 to 17 there for pre-smoothings of 0 to 4
-// samples, recovers the true K of synthetic sums of bumps and keeps it under added noise.
+// Why clear peaks choose K (issue 12): each movement is one bell of speed (Flash and Hogan), so a
+// movement is a peak that a real pause separates from its neighbours. Persistence relative to the
+// peak's height and to the curve's level does not depend on units, rate, length or tempo. The
+// BIC search it replaces (n = L, fixed sigma bounds) chose 13 or 11 components for the same salsa
+// take against itself or against a warped copy, cut the eleven takes of one waving movement into
+// 2 to 4 segments where each of their ~24 strokes is a clear peak, and gave a mean F1 of 0.25
+// between the boundaries of one take with different partners; with clear peaks, 0.92 (kosei-cli
+// stability partners on the eleven takes; 0.94 on the three walks).
 // A zero curve gives no components. Errors: empty or non-finite curve, invalid options, more
 // components than samples.
 //
 // Windowed fit (automatic K and L > window_length > 0; otherwise the whole curve is fitted as
-// above, bit for bit as without windows): one BIC choice over a long curve stops at the
-// component cap, and its cost grows with K * L. The curve is split into n = ceil((L - O) / (W - O))
-// windows of W = window_length samples, O = W / 4, starting evenly at round(i (L - W) / (n - 1))
-// (so neighbours overlap by at least O). Between window i and i+1 a cut is placed at the lowest
-// sample of the curve smoothed by max(init_smoothing, sigma_min) within the middle half of their
-// overlap (ties: the first), i.e. in a pause rather than inside a movement, at least O / 4 from
-// either window's end. Every window is fitted independently as above (its own floor, BIC and
-// max_components), and keeps the components whose centre c lies in [cut before, cut after),
+// above, bit for bit as without windows): one EM run over a long curve with hundreds of
+// components converges slowly, and its cost grows with K * L. The curve is split into n = ceil((L -
+// O) / (W - O)) windows of W = window_length samples, O = W / 4, starting evenly at round(i (L - W)
+// / (n - 1)) (so neighbours overlap by at least O). Between window i and i+1 a cut is placed at the
+// lowest sample of the curve smoothed by max(init_smoothing, sigma_min) within the middle half of
+// their overlap (ties: the first), i.e. in a pause rather than inside a movement, at least O / 4
+// from either window's end. Every window is fitted independently as above (its own floor, BIC and
+// clear peaks), and keeps the components whose centre c lies in [cut before, cut after),
 // so each bump is kept once. The merged mixture holds them sorted by centre with their
 // amplitudes and sigmas, weights A sigma sqrt(2 pi) / W (of the whole curve's mass), a floor b
 // averaging the windows' floors over their cut intervals; log_likelihood, bic and iterations
-// are the sums over the windows, converged their conjunction, candidates empty.
+// are the sums over the windows, converged their conjunction, windows their number.
 // `threads` (0 = std::thread::hardware_concurrency()) fits windows in parallel; the result does
 // not depend on it.
 Result<GaussianMixture> fit_gaussian_mixture(std::span<const double> curve,

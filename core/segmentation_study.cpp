@@ -373,7 +373,7 @@ Result<double> warp_recovery_rms_frames(const NamedMotion& motion, const TimeWar
 MovementCoverage movement_coverage(const Analysis& a, int k, BoundaryMethod method,
                                    double min_height, double min_prominence) {
   MovementCoverage out;
-  const std::vector<double>& speed = a.performers[k].velocities.speed;
+  const std::span<const double> speed = a.body.speed_of(k);
   const std::vector<int>& frames = method_frames(a, k, method);
   std::vector<int> peak_segment;
   for (const CurvePeak& p : persistent_peaks(speed)) {

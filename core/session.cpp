@@ -67,9 +67,13 @@ OrderedJson analysis_json(const Session& s, const fs::path& folder) {
   j["reference_skeleton"] = s.reference_skeleton_path.empty()
                                 ? OrderedJson(nullptr)
                                 : OrderedJson(relative_to(s.reference_skeleton_path, folder));
-  OrderedJson effectors = OrderedJson::array();
-  for (BodyPart p : o.effectors) effectors.push_back(body_part_name(p));
-  j["effectors"] = std::move(effectors);
+  const auto names = [](const std::vector<BodyPart>& parts) {
+    OrderedJson out = OrderedJson::array();
+    for (BodyPart p : parts) out.push_back(body_part_name(p));
+    return out;
+  };
+  j["effectors"] = names(o.effectors);
+  j["alignment_effectors"] = names(o.alignment_effectors);
   j["per_part"] = o.per_part;
   j["alpha"] = o.dtw.alpha;
   j["beta"] = o.dtw.beta;
@@ -305,9 +309,10 @@ void read_inputs(const Reader& r, const Json& j, const fs::path& folder, Session
   }
 }
 
-void read_effectors(const Reader& r, const Json& j, const std::string& p, AnalysisOptions& o) {
+void read_effectors(const Reader& r, const Json& j, const std::string& p,
+                    std::vector<BodyPart>& out) {
   r.array(j, p);
-  o.effectors.clear();
+  out.clear();
   for (size_t i = 0; i < j.size(); ++i) {
     const std::string pi = p + "/" + std::to_string(i);
     const std::string name = r.text(j[i], pi);
@@ -316,15 +321,15 @@ void read_effectors(const Reader& r, const Json& j, const std::string& p, Analys
         std::find(kLimbParts.begin(), kLimbParts.end(), part) == kLimbParts.end())
       r.fail(pi, "unknown effector '" + name +
                      "' (expected left_hand, right_hand, left_foot or right_foot)");
-    o.effectors.push_back(part);
+    out.push_back(part);
   }
 }
 
 void read_analysis(const Reader& r, const Json& j, const fs::path& folder, Session& s) {
   const std::string p = "/analysis";
   r.object(j, p,
-           {"reference", "reference_skeleton", "effectors", "per_part", "alpha", "beta", "band",
-            "segments", "smoothing_s"});
+           {"reference", "reference_skeleton", "effectors", "alignment_effectors", "per_part",
+            "alpha", "beta", "band", "segments", "smoothing_s"});
   AnalysisOptions& o = s.options;
   const int count = static_cast<int>(s.inputs.size());
   if (j.contains("reference")) {
@@ -336,7 +341,9 @@ void read_analysis(const Reader& r, const Json& j, const fs::path& folder, Sessi
   if (j.contains("reference_skeleton") && !j["reference_skeleton"].is_null())
     s.reference_skeleton_path =
         resolved(r.text(j["reference_skeleton"], p + "/reference_skeleton"), folder);
-  if (j.contains("effectors")) read_effectors(r, j["effectors"], p + "/effectors", o);
+  if (j.contains("effectors")) read_effectors(r, j["effectors"], p + "/effectors", o.effectors);
+  if (j.contains("alignment_effectors"))
+    read_effectors(r, j["alignment_effectors"], p + "/alignment_effectors", o.alignment_effectors);
   if (j.contains("per_part")) o.per_part = r.boolean(j["per_part"], p + "/per_part");
   if (j.contains("alpha")) o.dtw.alpha = r.number(j["alpha"], p + "/alpha");
   if (!(o.dtw.alpha >= 0.0 && o.dtw.alpha <= 1.0)) r.fail(p + "/alpha", "alpha must lie in [0, 1]");
@@ -431,8 +438,9 @@ bool same_settings(const AnalysisOptions& a, const AnalysisOptions& b) {
   ma.erase(std::unique(ma.begin(), ma.end()), ma.end());
   mb.erase(std::unique(mb.begin(), mb.end()), mb.end());
   return a.reference == b.reference && ma == mb && a.effectors == b.effectors &&
-         a.per_part == b.per_part && a.dtw.alpha == b.dtw.alpha && a.dtw.beta == b.dtw.beta &&
-         a.dtw.band == b.dtw.band && a.mixture.components == b.mixture.components &&
+         a.alignment_effectors == b.alignment_effectors && a.per_part == b.per_part &&
+         a.dtw.alpha == b.dtw.alpha && a.dtw.beta == b.dtw.beta && a.dtw.band == b.dtw.band &&
+         a.mixture.components == b.mixture.components &&
          a.velocity.smoothing_s == b.velocity.smoothing_s;
 }
 

@@ -16,36 +16,17 @@ const ListRatios& list_ratios(const BlendRatios& r, int list) {
 
 // --- Correspondence ---
 
-// Performer k's frame at timeline position `pos`, computed as boundary_frames() does before it
-// drops repeats (linear between the two timeline steps around pos, rounded).
-int timeline_frame(const Timeline& t, double pos, int k) {
-  const int last_step = t.length() - 1;
-  const double p = std::clamp(pos, 0.0, static_cast<double>(last_step));
-  const int s0 = static_cast<int>(std::floor(p));
-  const int s1 = std::min(s0 + 1, last_step);
-  const double w = p - s0;
-  return static_cast<int>(std::lround((1.0 - w) * t.frame(s0, k) + w * t.frame(s1, k)));
-}
-
-// Performer k's frame at every boundary of `seg` (repeats restored), checked against its own
-// boundary list.
+// Performer k's frame at every boundary of `seg` (TimelineSegmentation::stop_frames, repeats
+// included), checked against its own boundary list.
 Result<std::vector<int>> performer_boundaries(const Analysis& a, const TimelineSegmentation& seg,
                                               int k) {
-  const std::vector<int>& own = seg.performer_frames[k];
   const int last = a.performers[k].motion.frame_count - 1;
   const size_t count = std::max<size_t>(seg.boundaries.position.size(), 2);
-  if (own.size() == count) return own;
-  std::vector<int> u(count, 0);
-  u.back() = last;
-  for (size_t b = 1; b + 1 < count; ++b)
-    u[b] = std::min(std::max(timeline_frame(a.timeline, seg.boundaries.position[b], k), u[b - 1]),
-                    last);
-  std::vector<int> unique = u;
-  unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
-  if (unique != own)
+  if (seg.stop_frames.size() != a.performers.size() || seg.stop_frames[k].size() != count ||
+      unique_stop_frames(seg.stop_frames[k], last) != seg.performer_frames[k])
     return Error{a.performers[k].name, 0,
                  "its stop frames do not follow the common segmentation; cannot blend"};
-  return u;
+  return seg.stop_frames[k];
 }
 
 // The correspondence of one list: every performer's frames, consecutive boundaries that are equal

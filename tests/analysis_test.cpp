@@ -153,10 +153,10 @@ TEST(Analysis, EmBoundariesStayPutUnderNoiseWhileTheBaselineOverSegments) {
       match_boundaries(b->performers[0].segment_frames, a->performers[0].segment_frames, 5);
   EXPECT_GE(s.precision, 0.9);
   EXPECT_GE(s.recall, 0.9);
-  // The speed-minima baseline finds several times more segments than there are movements, and
-  // more with more noise.
+  // The speed-minima baseline (0.1 s apart at least) finds twice as many segments as there are
+  // movements or more, and more with more noise.
   const int movements = a->body.boundaries.segment_count();
-  EXPECT_GT(b->baseline.boundaries.segment_count(), 3 * movements);
+  EXPECT_GT(b->baseline.boundaries.segment_count(), 2 * movements);
   EXPECT_GT(b->baseline.boundaries.segment_count(), a->baseline.boundaries.segment_count());
 }
 

@@ -247,12 +247,14 @@ Analysis long_analysis(int frames) {
   Analysis a;
   a.fps = 120.0;
   a.performers.resize(2);
+  a.body.performer_speed.resize(2);
   for (int k = 0; k < 2; ++k) {
     PerformerAnalysis& p = a.performers[static_cast<size_t>(k)];
     p.name = k == 0 ? "long-a.bvh" : "long-b.bvh";
     p.motion.frame_count = frames;
     for (int f = 0; f < frames; ++f)
-      p.velocities.speed.push_back(1.0 + std::sin(f * 0.05) + 0.3 * std::sin(f * 1.7 + k));
+      a.body.performer_speed[static_cast<size_t>(k)].push_back(1.0 + std::sin(f * 0.05) +
+                                                               0.3 * std::sin(f * 1.7 + k));
     for (int f = 0; f < frames - 1; f += 600) p.segment_frames.push_back(f);
     p.segment_frames.push_back(frames - 1);
   }

@@ -36,7 +36,7 @@ std::vector<double> with_noise(std::vector<double> x, double sd, unsigned seed) 
   return x;
 }
 
-// ~200 well separated bumps on 20,050 samples (13 windows of the default 2048): centres 100
+// ~200 well separated bumps on 20,050 samples (13 windows of 2048 samples): centres 100
 // apart give or take 15, sigma 6..14, amplitude 0.5..1.5.
 std::vector<Bump> long_bumps(unsigned seed) {
   std::mt19937 rng(seed);
@@ -64,7 +64,7 @@ void expect_same_mixture(const GaussianMixture& a, const GaussianMixture& b) {
   EXPECT_EQ(a.log_likelihood, b.log_likelihood);
   EXPECT_EQ(a.bic, b.bic);
   EXPECT_EQ(a.iterations, b.iterations);
-  EXPECT_EQ(a.candidates.size(), b.candidates.size());
+  EXPECT_EQ(a.windows, b.windows);
 }
 
 GaussianMixture fit(const std::vector<double>& x, const MixtureOptions& o = {}) {
@@ -124,18 +124,36 @@ TEST(GaussianMixture, RecoversKnownBumpsWithGivenK) {
   const GaussianMixture m = fit(bump_curve(kBumps, kLength), o);
   EXPECT_TRUE(m.converged);
   expect_recovered(m, kBumps, 1.0, 0.05);
-  EXPECT_TRUE(m.candidates.empty());
+  EXPECT_EQ(m.windows, 1);
 }
 
 TEST(GaussianMixture, RecoversKnownBumpsWithAutomaticK) {
   const GaussianMixture m = fit(bump_curve(kBumps, kLength));
   EXPECT_TRUE(m.converged);
   expect_recovered(m, kBumps, 1.0, 0.05);
-  // The search tried K = 1 .. at least 6 + patience and kept the lowest BIC.
-  ASSERT_GE(m.candidates.size(), 6u + 3u);
-  const auto best = std::min_element(m.candidates.begin(), m.candidates.end(),
-                                     [](const auto& a, const auto& b) { return a.bic < b.bic; });
-  EXPECT_EQ(best->components, 6);
+}
+
+TEST(GaussianMixture, AutomaticKCountsClearPeaksOnly) {
+  // The bump at 200 rises 0.30 above its saddle with its neighbour at 255 (43% of its height,
+  // 33% of the curve's 95th percentile): clear at the default thresholds, not at stricter ones.
+  const std::vector<double> x = bump_curve(kBumps, kLength);
+  MixtureOptions strict;
+  strict.clear_absolute = 0.35;
+  EXPECT_EQ(fit(x, strict).components.size(), kBumps.size() - 1);
+  strict = {};
+  strict.clear_relative = 0.5;
+  EXPECT_EQ(fit(x, strict).components.size(), kBumps.size() - 1);
+  // Scaling the curve or stretching it in time keeps every choice (ratios only).
+  std::vector<Bump> wide = kBumps;
+  for (Bump& b : wide) {
+    b.centre *= 3.0;
+    b.sigma *= 3.0;
+    b.amplitude *= 40.0;
+  }
+  MixtureOptions slow;
+  slow.init_smoothing = 6.0;
+  slow.sigma_min = 6.0;
+  EXPECT_EQ(fit(bump_curve(wide, 3 * kLength), slow).components.size(), kBumps.size());
 }
 
 TEST(GaussianMixture, RecoversThreeAndFourBumps) {
@@ -172,7 +190,9 @@ TEST(GaussianMixture, AutomaticKIsStableUnderNoiseAndSmoothing) {
     }
   }
   const std::vector<double> noisy = with_noise(clean, 0.05, 11);
-  for (double smoothing : {0.0, 1.0, 4.0, 8.0}) {
+  // (A smoothing of 8 samples, 40-57% of the overlapping pairs' sigmas, fills their dips: they
+  // are no longer clear peaks.)
+  for (double smoothing : {0.0, 1.0, 2.0, 4.0}) {
     MixtureOptions o;
     o.init_smoothing = smoothing;
     EXPECT_EQ(fit(noisy, o).components.size(), kBumps.size()) << "smoothing " << smoothing;
@@ -289,14 +309,11 @@ TEST(GaussianMixture, SmoothingKeepsConstantsAndIsNormalised) {
 
 TEST(GaussianMixture, WindowedFitRecoversEveryBumpOnce) {
   const std::vector<Bump> bumps = long_bumps(5);
-  // Noise-free bumps of near-equal height make the BIC of small K uneven (a poor EM optimum at
-  // one K), which a patience of 3 can stop at inside a window; a longer patience isolates the
-  // seams, which are what this test is about.
   MixtureOptions o;
-  o.patience = 8;
+  o.window_length = 2048;
   const GaussianMixture m = fit(bump_curve(bumps, kLongLength), o);
   EXPECT_EQ(m.length, kLongLength);
-  EXPECT_TRUE(m.candidates.empty());  // the windowed path ran
+  EXPECT_EQ(m.windows, 13);  // the windowed path ran
   // One component per bump, none duplicated or lost at the window seams, in order.
   expect_recovered(m, bumps, 0.5, 0.05);
   double weights = m.background_weight;
@@ -310,14 +327,14 @@ TEST(GaussianMixture, CurveNoLongerThanTheWindowIsFittedWhole) {
   MixtureOptions whole;
   whole.window_length = 0;
   const GaussianMixture reference = fit(x, whole);
-  EXPECT_FALSE(reference.candidates.empty());
-  expect_same_mixture(fit(x), reference);  // default window: 2048 > 700
+  EXPECT_EQ(reference.windows, 1);
+  expect_same_mixture(fit(x), reference);  // default window: 8192 > 700
   MixtureOptions exact;
   exact.window_length = kLength;
   expect_same_mixture(fit(x, exact), reference);
   MixtureOptions shorter;
   shorter.window_length = kLength - 1;
-  EXPECT_TRUE(fit(x, shorter).candidates.empty());  // one sample more than the window: windowed
+  EXPECT_GT(fit(x, shorter).windows, 1);  // one sample more than the window: windowed
 }
 
 TEST(GaussianMixture, WindowedFitDoesNotDependOnTheThreadCount) {
@@ -326,7 +343,7 @@ TEST(GaussianMixture, WindowedFitDoesNotDependOnTheThreadCount) {
   o.window_length = 1024;
   Result<GaussianMixture> one = fit_gaussian_mixture(x, o, 1);
   ASSERT_TRUE(one.ok());
-  EXPECT_TRUE(one.value().candidates.empty());
+  EXPECT_GT(one.value().windows, 1);
   for (int threads : {2, 3, 0}) {
     Result<GaussianMixture> many = fit_gaussian_mixture(x, o, threads);
     ASSERT_TRUE(many.ok());

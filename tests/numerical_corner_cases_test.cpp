@@ -139,6 +139,7 @@ void set_boundaries(Analysis& a, const std::vector<std::vector<int>>& frames) {
   ASSERT_EQ(frames.size(), a.performers.size());
   ASSERT_TRUE(a.limbs.empty());
   a.body.performer_frames = frames;
+  a.body.stop_frames = frames;
   a.body.boundaries.position.assign(frames[a.reference].begin(), frames[a.reference].end());
   a.max_reconstruction_error_rad = 0.0;
   for (size_t k = 0; k < frames.size(); ++k) {

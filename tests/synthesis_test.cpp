@@ -666,7 +666,8 @@ TEST(Synthesis, ThreePerformersAreExactAtEveryEndAndBlendInBetween) {
 
 TEST(Synthesis, RestoresABoundaryOnePerformerDroppedAsAZeroLengthSegment) {
   // Make performer 1 hold still over the timeline between two boundaries, so that the analysis's
-  // boundary_frames() drops one of its boundaries, and redo its decomposition at the shorter list.
+  // stop frames repeat at one boundary (dropped from its own list), and redo its decomposition at
+  // the shorter list.
   Analysis a = demo();
   const SegmentBoundaries& sb = a.body.boundaries;
   ASSERT_GE(sb.position.size(), 6u);
@@ -676,7 +677,9 @@ TEST(Synthesis, RestoresABoundaryOnePerformerDroppedAsAZeroLengthSegment) {
   const int held = a.timeline.frame(from, 1);
   for (int step = from; step <= to; ++step) a.timeline.frames[step * 2 + 1] = held;
   std::vector<int> counts{a.performers[0].motion.frame_count, a.performers[1].motion.frame_count};
-  a.body.performer_frames = boundary_frames(a.timeline, sb, counts);
+  a.body.stop_frames = timeline_stop_frames(a.timeline, sb, counts);
+  for (int k = 0; k < 2; ++k)
+    a.body.performer_frames[k] = unique_stop_frames(a.body.stop_frames[k], counts[k] - 1);
   ASSERT_EQ(a.body.performer_frames[1].size() + 1, a.body.performer_frames[0].size());
   PerformerAnalysis& p = a.performers[1];
   p.segment_frames = a.body.performer_frames[1];

@@ -288,7 +288,7 @@ std::vector<double> minimum_segment_lengths(std::span<const int> frames, int per
 
 std::vector<double> blend_boundary_frames(std::span<const int> frames,
                                           std::span<const double> weights, int performers,
-                                          int last) {
+                                          double last) {
   const int n = static_cast<int>(frames.size()) / performers;
   const std::vector<double> minimum = minimum_segment_lengths(frames, performers);
   std::vector<double> e(n, 0.0);
@@ -303,12 +303,16 @@ std::vector<double> blend_boundary_frames(std::span<const int> frames,
   return e;
 }
 
-int blended_last_frame(std::span<const int> frames, std::span<const double> weights, int performers,
-                       int least) {
+double blended_last_frame(std::span<const int> frames, std::span<const double> weights,
+                          int performers, int least) {
   const size_t first = frames.size() - static_cast<size_t>(performers);
   double x = 0.0;
   for (int k = 0; k < performers; ++k) x += weights[first + k] * frames[first + k];
-  return std::max(static_cast<int>(std::lround(x)), least);
+  return std::max(x, static_cast<double>(least));
+}
+
+int blend_frame_count(double last) {
+  return static_cast<int>(std::floor(last + 1e-9)) + 1;
 }
 
 // --- Setup ---
@@ -411,7 +415,7 @@ Result<Synthesiser> Synthesiser::create(const Analysis& analysis, const BlendRat
   Synthesiser s(analysis, std::move(setup.value()));
   s.ratios_ = ratios;
   s.frames_ = s.blended_frames(ratios);
-  s.resize_frames(static_cast<int>(s.frames_[0].back()) + 1);
+  s.resize_frames(blend_frame_count(s.frames_[0].back()));
   s.keys_.resize(s.motion_.joint_count());
   for (size_t l = 0; l < s.setup_.lists.size(); ++l) {
     const int boundaries = s.setup_.lists[l].boundary_count();
@@ -432,7 +436,7 @@ std::vector<std::vector<double>> Synthesiser::blended_frames(const BlendRatios& 
     const std::vector<double> minimum = minimum_segment_lengths(c.frames, k);
     least = std::max(least, std::accumulate(minimum.begin(), minimum.end(), 0.0));
   }
-  const int last =
+  const double last =
       blended_last_frame(setup_.lists[0].frames, r.body.stop_time, k, static_cast<int>(least));
   std::vector<std::vector<double>> out;
   for (size_t l = 0; l < setup_.lists.size(); ++l)
@@ -448,7 +452,7 @@ Status Synthesiser::update(const BlendRatios& ratios) {
   ratios_ = ratios;
   const std::vector<std::vector<double>> old_frames = std::move(frames_);
   frames_ = blended_frames(ratios);
-  const int frame_count = static_cast<int>(frames_[0].back()) + 1;
+  const int frame_count = blend_frame_count(frames_[0].back());
   if (frame_count != motion_.frame_count) {
     resize_frames(frame_count);
     work_.resized = true;

@@ -21,8 +21,14 @@
 //     for any performer (|style - identity| below 1e-15 everywhere: unanimated fingers, eyes)
 //     skip the style blend.
 //
-// Boundary frames: e_0 = 0; the last boundary of every list is the body's last stop time rounded
-// to the nearest frame (the motion ends on a frame), so the output has that many frames plus one.
+// Boundary frames: e_0 = 0; the last boundary of every list is the body's last stop time, blended
+// like the others and kept real. The output samples the blend at every frame t = 0, 1, ... up to
+// it: blend_frame_count() frames, the last at floor(e_last) (within 1e-9, the rounding of the
+// weighted sum). It is not rounded to a frame because the whole last segment would then be
+// resampled whenever the rounded value changed: a jump in the middle of a slider's path, 8% of the
+// body height on the Bandai walks (273 and 250 frames) and 0.9% on the demo pair. With a real end
+// a slider only adds or removes the final frame, where the blend reaches its end (u = 1), and
+// every other frame moves continuously with the ratios.
 // Interior boundaries then are made increasing with segments of at least a minimum length:
 // forward e_b = max(e_b, e_b-1 + m_b-1), backward e_b = min(e_b, e_b+1 - m_b) (and the last
 // frame is at least the sum of the minimum lengths). The minimum m_s is one frame, so boundaries
@@ -93,13 +99,18 @@ std::vector<double> minimum_segment_lengths(std::span<const int> frames, int per
 // segment lengths.
 std::vector<double> blend_boundary_frames(std::span<const int> frames,
                                           std::span<const double> weights, int performers,
-                                          int last);
+                                          double last);
 
-// The output's last frame: the body's last stop time blended and rounded, at least `least` (the
-// largest sum of minimum segment lengths of any list). frames and weights as above for the
-// body's list.
-int blended_last_frame(std::span<const int> frames, std::span<const double> weights, int performers,
-                       int least);
+// The output's last boundary: the body's last stop time blended (a real frame, not rounded), at
+// least `least` (the largest sum of minimum segment lengths of any list). frames and weights as
+// above for the body's list.
+double blended_last_frame(std::span<const int> frames, std::span<const double> weights,
+                          int performers, int least);
+
+// The number of output frames for the last boundary `last` (>= 0): floor(last) + 1, counting a
+// last boundary within 1e-9 below an integer as that integer (the weighted sum of equal integer
+// last frames can fall just short of them).
+int blend_frame_count(double last);
 
 // --- Correspondence -----------------------------------------------------------------------------
 
@@ -167,9 +178,10 @@ Result<Motion> synthesise(const Analysis& analysis, const BlendRatios& ratios);
 //  * style of segment s, or the gain (every segment): the style and output of those segments;
 //  * stop time of boundary b: the segments on either side of every boundary whose clamped frame
 //    moved (b, and neighbours pushed by the minimum segment length). Stop times are absolute
-//    frames, so later segments do not move. Only the body's last stop time changes the output's
+//    frames, so later segments do not move. The body's last stop time moves the last boundary of
+//    every list, so the last segment of every list is recomputed; only it changes the output's
 //    length: the arrays are then cut or extended at the end (frame-major, earlier frames stay in
-//    place) and the last segment of every list is recomputed.
+//    place).
 // A segment of 2,000 (frame, joint) outputs or more is computed on two threads, its joints split
 // between them (each output is the same computation, so the bits do not depend on it).
 // The Analysis must outlive the Synthesiser and stay unchanged.
@@ -193,8 +205,8 @@ class Synthesiser {
   const BlendRatios& ratios() const { return ratios_; }
   const SynthesisSetup& setup() const { return setup_; }
   // The blended boundary frames of list `list` (index into setup().lists): increasing (strictly,
-  // but for zero-length segments: see minimum_segment_lengths()), 0 first,
-  // motion().frame_count - 1 last.
+  // but for zero-length segments: see minimum_segment_lengths()), 0 first, the real last boundary
+  // last (blend_frame_count() of it is motion().frame_count).
   const std::vector<double>& boundary_frames(int list) const { return frames_[list]; }
   // Per output joint, its blended stop poses at its list's boundary_frames() (BoundaryKey::frame
   // set to them): the keys of a Decomposition of the output.

@@ -319,7 +319,13 @@ TEST(BlendBoundaryFrames, BlendsRealFramesAndKeepsSegmentsAtLeastOneFrameLong) {
   std::vector<double> w{0.5, 0.5, 0.25, 0.75, 0.5, 0.5};
   std::vector<double> e = blend_boundary_frames(frames, w, 2, 95);
   EXPECT_EQ(e, (std::vector<double>{0.0, 55.0, 95.0}));
-  EXPECT_EQ(blended_last_frame(frames, w, 2, 2), 95);
+  EXPECT_EQ(blended_last_frame(frames, w, 2, 2), 95.0);
+  // The last boundary is real, not rounded; the output has a frame at every integer up to it.
+  EXPECT_EQ(blended_last_frame(frames, std::vector<double>{1, 0, 1, 0, 0.75, 0.25}, 2, 2), 97.5);
+  EXPECT_EQ(blend_frame_count(97.5), 98);
+  EXPECT_EQ(blend_frame_count(97.0), 98);
+  EXPECT_EQ(blend_frame_count(97.0 - 1e-12), 98);  // rounding of a weighted sum of equal frames
+  EXPECT_EQ(blend_frame_count(97.0 - 1e-6), 97);
   w = {1, 0, 1, 0, 1, 0};
   EXPECT_EQ(blend_boundary_frames(frames, w, 2, blended_last_frame(frames, w, 2, 2)),
             (std::vector<double>{0.0, 40.0, 100.0}));
@@ -335,10 +341,10 @@ TEST(BlendBoundaryFrames, BlendsRealFramesAndKeepsSegmentsAtLeastOneFrameLong) {
   EXPECT_EQ(e.back(), 4.0);
   for (size_t b = 1; b < e.size(); ++b) EXPECT_GE(e[b] - e[b - 1], 1.0) << b;
   // The output is at least as long as the list has segments.
-  EXPECT_EQ(blended_last_frame(f5, std::vector<double>{0, 1, 0, 1, 0, 1, 0, 1, 2, -1}, 2, 4), 50);
-  EXPECT_EQ(blended_last_frame(f5, std::vector<double>{0, 1, 0, 1, 0, 1, 0, 1, -1, 2}, 2, 4), 50);
+  EXPECT_EQ(blended_last_frame(f5, std::vector<double>{0, 1, 0, 1, 0, 1, 0, 1, 2, -1}, 2, 4), 50.0);
+  EXPECT_EQ(blended_last_frame(f5, std::vector<double>{0, 1, 0, 1, 0, 1, 0, 1, -1, 2}, 2, 4), 50.0);
   const std::vector<int> short_b{0, 0, 1, 1, 10, 2};
-  EXPECT_EQ(blended_last_frame(short_b, std::vector<double>{0, 1, 0, 1, -1, 2}, 2, 2), 2);
+  EXPECT_EQ(blended_last_frame(short_b, std::vector<double>{0, 1, 0, 1, -1, 2}, 2, 2), 2.0);
 }
 
 // --- Properties on real capture and the demo pair ---
@@ -426,15 +432,61 @@ TEST(Synthesis, MovesMonotonicallyFromBToA) {
       // Every boundary moves from B's stop frame towards A's, never back.
       for (size_t b = 0; b < e.size(); ++b) {
         EXPECT_GE((e[b] - last_frames[b]) * (fa[b] - fb[b]), 0.0) << "boundary " << b;
-        const double expected = r * fa[b] + (1 - r) * fb[b];
-        EXPECT_NEAR(e[b], b + 1 == e.size() ? std::round(expected) : expected, 1e-9)
-            << "boundary " << b;
+        // Every boundary is the weighted frame, the last one too (it is not rounded: see
+        // Synthesis.TheLastStopTimeMovesTheEndWithoutResamplingTheLastSegment).
+        EXPECT_NEAR(e[b], r * fa[b] + (1 - r) * fb[b], 1e-9) << "boundary " << b;
       }
       last_to_a = to_a;
       last_to_b = to_b;
       last_frames = e;
     }
     EXPECT_LT(last_to_a, 1e-12);
+  }
+}
+
+// The largest distance between the world positions of the same joint on the frames both motions
+// have.
+double max_displacement(const Motion& a, const Motion& b) {
+  double d = 0.0;
+  for (int f = 0; f < std::min(a.frame_count, b.frame_count); ++f) {
+    const std::vector<Vec3> pa = world_positions(a, f), pb = world_positions(b, f);
+    for (size_t j = 0; j < pa.size(); ++j) d = std::max(d, (pa[j] - pb[j]).norm());
+  }
+  return d;
+}
+
+// The body's last stop time moves the end continuously: the output gains or loses its final
+// frame where the blended last stop time crosses an integer, and every other frame moves with the
+// ratio. Rounding the last boundary resampled the whole last segment wherever the rounded frame
+// changed (at a half frame): 0.9% of the standing height on the demo pair (1,201 and 1,243
+// frames), 8% on the Bandai walks.
+TEST(Synthesis, TheLastStopTimeMovesTheEndWithoutResamplingTheLastSegment) {
+  const Analysis& a = demo();
+  const RatioShape shape = shape_of(a);
+  const SynthesisSetup setup = synthesis_setup(a).value();
+  const CorrespondingBoundaries& body = setup.lists[0];
+  const size_t last = static_cast<size_t>(body.boundary_count() - 1) * 2;
+  const double fa = body.frames[last], fb = body.frames[last + 1];
+  ASSERT_NE(fa, fb);
+  const double height = skeleton_height_of(a);
+  // The blend with every ratio 0.5 but the last stop time, whose end is then at `end`.
+  auto ending_at = [&](double end) {
+    BlendRatios r = uniform_ratios(shape, 0.5, 0.5, 0.5);
+    const double w = (end - fb) / (fa - fb);
+    r.body.stop_time[last] = w;
+    r.body.stop_time[last + 1] = 1.0 - w;
+    auto s = Synthesiser::create(a, r);
+    EXPECT_TRUE(s.ok());
+    EXPECT_NEAR(s->boundary_frames(0).back(), end, 1e-9);
+    return s->motion();
+  };
+  const int n = static_cast<int>(std::floor(0.5 * (fa + fb)));
+  for (double end : {n + 0.5, static_cast<double>(n)}) {
+    SCOPED_TRACE("end " + std::to_string(end));
+    const Motion before = ending_at(end - 1e-6), after = ending_at(end + 1e-6);
+    EXPECT_EQ(before.frame_count, end == n ? n : n + 1);
+    EXPECT_EQ(after.frame_count, n + 1);
+    EXPECT_LT(max_displacement(before, after), 1e-6 * height);
   }
 }
 

@@ -55,7 +55,8 @@ std::vector<std::uint8_t> transfer_contact_flags(std::span<const std::vector<std
       ++s;
     const double e0 = boundaries[s], e1 = boundaries[s + 1];
     const double u = e1 > e0 ? std::clamp((t - e0) / (e1 - e0), 0.0, 1.0) : 0.0;
-    double share = 0.0, total = 0.0;
+    double share = 0.0, total = 0.0, heaviest = -1.0;
+    bool heaviest_planted = false;
     for (int k = 0; k < k_count; ++k) {
       const size_t a = s * static_cast<size_t>(k_count) + static_cast<size_t>(k);
       const size_t b = a + static_cast<size_t>(k_count);
@@ -63,10 +64,16 @@ std::vector<std::uint8_t> transfer_contact_flags(std::span<const std::vector<std
       const double x = (1.0 - u) * frames[a] + u * frames[b];
       const auto& f = flags[static_cast<size_t>(k)];
       const long i = std::clamp(std::lround(x), 0L, static_cast<long>(f.size()) - 1);
+      const bool planted = f[static_cast<size_t>(i)] != 0;
       total += w;
-      if (f[static_cast<size_t>(i)]) share += w;
+      if (planted) share += w;
+      if (w > heaviest) {
+        heaviest = w;
+        heaviest_planted = planted;
+      }
     }
-    out[t] = total > 0.0 && share >= 0.5 * total ? 1 : 0;
+    const bool tie = 2.0 * share == total;
+    out[t] = total > 0.0 && (2.0 * share > total || (tie && heaviest_planted)) ? 1 : 0;
   }
   return out;
 }

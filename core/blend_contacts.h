@@ -9,10 +9,15 @@
 //
 // Combination: the weights of t are the stop-time weights of its two boundaries, interpolated by
 // u, clamped to [0, 1] and normalised (extrapolated ratios count as their nearer performer). The
-// blend's foot is in contact when the weighted share of performers in contact is >= 0.5: for two
-// performers at an equal blend, when either is; with more weight on one, when that one is. The
-// flags then go through clean_contact_flags() with the options' gap and duration at the blend's
-// frame rate. Works for any K >= 2.
+// blend's foot is in contact when the weighted share of performers in contact is above 0.5, or
+// exactly 0.5 and the heaviest performer (the first of equals) is in contact: with more weight on
+// one of two performers, when that one is; at an equal blend, when the first is. A tie thus takes
+// the contacts its neighbours on one side have: the even blend (the default ratios) is the limit
+// of the blends just above it instead of an isolated point with every performer's contacts,
+// whose merged contacts span whole steps (salsa, stop times 0.5: the right foot planted for 1.7 s
+// and a knee moved 72 cm). The contacts still flip at the tie, between the two performers'
+// (blend_cleanup.h). The flags then go through clean_contact_flags() with the options' gap and
+// duration at the blend's frame rate. Works for any K >= 2.
 //
 // Floor and points: the blend has the reference performer's skeleton, so its feet are the
 // reference's heel and toe joints; the floor, each point's ground level and the standing height
@@ -40,7 +45,8 @@ Result<std::vector<GroundContacts>> performer_contacts(const Analysis& analysis,
 // boundary list (see above, before clean_contact_flags()). flags[k] has performer k's frames;
 // `frames` is boundaries x K (entry-major, as CorrespondingBoundaries::frames), `boundaries` the
 // blend's frames of the same boundaries, `weights` boundaries x K. Preconditions: sizes agree,
-// flags.size() == performers >= 1, boundaries non-decreasing from 0 to frame_count - 1.
+// flags.size() == performers >= 1, boundaries non-decreasing from 0 to a last boundary whose
+// blend_frame_count() is frame_count (synthesis.h: the last boundary is real).
 std::vector<std::uint8_t> transfer_contact_flags(std::span<const std::vector<std::uint8_t>> flags,
                                                  std::span<const int> frames,
                                                  std::span<const double> boundaries,

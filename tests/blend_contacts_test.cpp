@@ -47,6 +47,23 @@ TEST(BlendContacts, WeightedShareDecides) {
   EXPECT_EQ(transfer_contact_flags(flags, frames, boundaries, ex, 3, n), flags[0]);
 }
 
+TEST(BlendContacts, AnEqualBlendTakesTheContactsOfTheFirstPerformer) {
+  // Two performers with the identity map, contacts on overlapping frames. Just above 0.5 the
+  // blend has performer 0's contacts, just below performer 1's; exactly 0.5 is the limit from
+  // above (the heaviest, first of equals), not the union of both.
+  const int n = 10;
+  const std::vector<std::vector<std::uint8_t>> flags = {flags_on(n, 0, 5), flags_on(n, 3, 9)};
+  const std::vector<int> frames = {0, 0, 9, 9};
+  const std::vector<double> boundaries = {0, 9};
+  auto at = [&](double w) {
+    const std::vector<double> weights = {w, 1.0 - w, w, 1.0 - w};
+    return transfer_contact_flags(flags, frames, boundaries, weights, 2, n);
+  };
+  EXPECT_EQ(at(0.5 + 1e-9), flags[0]);
+  EXPECT_EQ(at(0.5), flags[0]);
+  EXPECT_EQ(at(0.5 - 1e-9), flags[1]);
+}
+
 TEST(BlendContacts, WeightsInterpolateAlongASegment) {
   // Performer 0 in contact everywhere, 1 nowhere; weights go from all-0 to all-1 across the
   // segment: in contact from the middle on (share >= 0.5).

@@ -5,6 +5,7 @@
 
 #include "app/incremental_cleanup.h"
 #include "app/ratio_edit.h"
+#include "core/blend_cleanup.h"
 #include "core/blend_contacts.h"
 #include "core/foot_cleanup.h"
 
@@ -142,9 +143,12 @@ void BlendEditor::refresh_contacts(const Previous* before) {
   contact_error_.clear();
   contacts_.emplace(std::move(contacts).value());
   const int n = synth_->motion().frame_count;
-  const bool incremental = cleanup_ && cleaned_valid_ && before != nullptr && before->contacts &&
-                           before->frame_count == n &&
-                           same_contact_levels(*before->contacts, *contacts_);
+  // The clean-up's strength fades near a performer (blend_cleanup.h) and changes every cleaned
+  // frame when it changes: then the whole blend is cleaned again.
+  const bool incremental =
+      cleanup_ && cleaned_valid_ && before != nullptr && before->contacts &&
+      before->frame_count == n && same_contact_levels(*before->contacts, *contacts_) &&
+      blend_cleanup_strength(before->ratios) == blend_cleanup_strength(ratios_);
   if (!cleanup_) {
     drop_cleaned();
   } else if (!incremental) {
@@ -164,7 +168,9 @@ void BlendEditor::refresh_contacts(const Previous* before) {
 void BlendEditor::clean_all() {
   cleaned_ = synth_->motion();
   const BodyMap& map = analysis_->performers[static_cast<size_t>(analysis_->reference)].map;
-  Result<CleanupStats> stats = clean_foot_contacts(cleaned_, map, *contacts_);
+  CleanupOptions options;
+  options.strength = blend_cleanup_strength(ratios_);
+  Result<CleanupStats> stats = clean_foot_contacts(cleaned_, map, *contacts_, options);
   cleaned_valid_ = stats.ok();
   if (!stats) contact_error_ = "foot clean-up: " + stats.error().what();
   last_cleaned_frames_ = cleaned_.frame_count;
@@ -184,6 +190,7 @@ void BlendEditor::clean_range(int lo, int hi) {
   copy_frames(cleaned_, scratch_, above);
   copy_frames(raw, cleaned_, reads);
   CleanupOptions options;
+  options.strength = blend_cleanup_strength(ratios_);
   options.first_frame = lo;
   options.last_frame = hi;
   const BodyMap& map = analysis_->performers[static_cast<size_t>(analysis_->reference)].map;

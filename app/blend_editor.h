@@ -44,7 +44,10 @@ class BlendEditor {
   Status set_ratios(const BlendRatios& ratios);
 
   // The blend as the user sees and exports it: the cleaned blend when the clean-up is on and
-  // succeeded, else the synthesiser's output (raw_motion()). Preconditions: ready().
+  // succeeded, else the synthesiser's output (raw_motion()). The clean-up fades out towards a
+  // single performer as clean_blend() does (core/blend_cleanup.h: every ratio on performer k
+  // shows k's prepared motion, and nothing jumps when a slider leaves it), so this is what
+  // kosei-cli blend exports for the same ratios. Preconditions: ready().
   const Motion& motion() const { return cleaned_valid_ ? cleaned_ : synth_->motion(); }
   // The synthesiser's output, before the clean-up. Preconditions: ready().
   const Motion& raw_motion() const { return synth_->motion(); }

@@ -7,8 +7,8 @@
 // corrections of the frames within a window W of t (the root drop's running maximum and mean),
 // and the correction of a frame depends on the contacts within 2 W + 1 of it (fades and glides
 // between neighbouring contacts) and on every raw frame of those contacts (the pin is their mean
-// travel). The floor and ground levels move every correction, so a change of them needs a full
-// clean-up.
+// travel). The floor and ground levels move every correction, and so does the clean-up's strength
+// (core/blend_cleanup.h: it fades near a performer), so a change of either needs a full clean-up.
 #pragma once
 
 #include <vector>

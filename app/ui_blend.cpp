@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "core/analysis.h"
+#include "core/blend_cleanup.h"
 
 namespace kosei {
 
@@ -232,6 +233,17 @@ void cleanup_line(AppState& state) {
     ImGui::SetTooltip(
         "pin each foot during its ground contacts (no sliding, no floor penetration); the "
         "exported blend is what you see");
+  const double strength = blend_cleanup_strength(state.blend.ratios());
+  if (on && strength < 1.0) {
+    ImGui::SameLine();
+    ImGui::TextColored(dim_text(), "faded to %.0f%%", 100.0 * strength);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "the clean-up fades out near a single performer (whole from %.2f away), so every "
+          "ratio on one performer is that performer as captured and nothing jumps when a "
+          "slider leaves it",
+          kCleanupFadeDistance);
+  }
   const std::string& error = state.blend.contact_error();
   if (error.empty()) return;
   ImGui::SameLine();

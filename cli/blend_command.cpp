@@ -35,8 +35,10 @@ const std::string kUsage =
         "                         are given)\n"
         "  --save-session S.json  write the inputs, options and ratios used\n"
         "  --no-contact-cleanup   keep the blend's feet as blended (default: planted feet are\n"
-        "                         pinned during the contacts the performers make; the summary's\n"
-        "                         \"contacts\" reports foot sliding and floor penetration)\n") +
+        "                         pinned during the contacts the performers make, fading out\n"
+        "                         within 0.05 of a single performer, so ratio 1 gives A as\n"
+        "                         captured; the summary's \"contacts\" reports foot sliding and\n"
+        "                         floor penetration)\n") +
     kAnalysisUsage;
 
 // Checks that the ratio options given are numbers in range; false and `error` otherwise.
@@ -141,13 +143,16 @@ nlohmann::ordered_json metrics_json(const ContactMetrics& m) {
   return j;
 }
 
-// The summary's "contacts": whether the output was cleaned, the metrics of every input (its own
+// The summary's "contacts": whether the output was cleaned and how strongly (blend_cleanup.h: 0 on
+// a single performer, 1 from kCleanupFadeDistance away), the metrics of every input (its own
 // contacts), of the raw and of the cleaned blend (the blend's contacts), the blend's contact
 // count per foot and the clean-up's time.
 nlohmann::ordered_json contacts_json(const Analysis& analysis, const BlendContactReport& report,
-                                     const CleanedBlend& cleaned, bool cleanup, double ms) {
+                                     const CleanedBlend& cleaned, bool cleanup, double strength,
+                                     double ms) {
   nlohmann::ordered_json j;
   j["cleanup"] = cleanup;
+  j["cleanup_strength"] = cleanup ? strength : 0.0;
   nlohmann::ordered_json inputs = nlohmann::ordered_json::array();
   for (size_t k = 0; k < report.inputs.size(); ++k) {
     nlohmann::ordered_json in = metrics_json(report.inputs[k]);
@@ -255,7 +260,7 @@ int run_blend(const std::vector<std::string>& raw) {
   summary["synthesis_ms"] = ms;
   summary["contacts"] =
       contacts_json(*analysis, blend_contact_report(*analysis, *synthesiser, *contacts, *cleaned),
-                    *cleaned, cleanup, cleanup_ms);
+                    *cleaned, cleanup, blend_cleanup_strength(*ratios), cleanup_ms);
   std::cout << summary.dump(2) << "\n";
   return 0;
 }

@@ -172,6 +172,38 @@ Vec3 hinge_hint(const Vec3& hip, const Vec3& knee, const Vec3& ankle, const Vec3
   return h.norm() > 1e-12 ? h : Vec3::UnitX();
 }
 
+// The channels of frame f the clean-up can change: the root position and the rotations of both
+// legs' thigh, shin and ankle.
+struct CleanedChannels {
+  Vec3 root = Vec3::Zero();
+  std::array<Quat, 6> rotations;
+};
+
+std::array<int, 6> leg_joints(const std::array<Leg, 2>& legs) {
+  return {legs[0].thigh, legs[0].shin, legs[0].ankle, legs[1].thigh, legs[1].shin, legs[1].ankle};
+}
+
+CleanedChannels cleaned_channels(const Motion& m, int f, const std::array<Leg, 2>& legs) {
+  CleanedChannels c;
+  c.root = m.root_positions[static_cast<size_t>(f)];
+  const std::array<int, 6> joints = leg_joints(legs);
+  for (size_t i = 0; i < joints.size(); ++i) c.rotations[i] = m.rotation(f, joints[i]);
+  return c;
+}
+
+// Moves frame f of `m` (cleaned in full) back towards its raw channels `raw`: the share
+// `strength` of the way from raw to cleaned (slerp of the rotations, lerp of the root), so the
+// result is continuous in the strength.
+void apply_strength(Motion& m, int f, const std::array<Leg, 2>& legs, const CleanedChannels& raw,
+                    double strength) {
+  Vec3& root = m.root_positions[static_cast<size_t>(f)];
+  root = raw.root + strength * (root - raw.root);
+  const std::array<int, 6> joints = leg_joints(legs);
+  for (size_t i = 0; i < joints.size(); ++i)
+    m.rotation(f, joints[i]) =
+        quat_slerp_shortest(raw.rotations[i], m.rotation(f, joints[i]), strength);
+}
+
 // Applies a solved leg to frame f of `m`: `xf` the frame's world transforms before, `foot_world`
 // the ankle's wanted world rotation.
 void apply_leg(Motion& m, int f, const Leg& leg, const std::vector<Transform>& xf,
@@ -194,6 +226,7 @@ void apply_leg(Motion& m, int f, const Leg& leg, const std::vector<Transform>& x
 std::string validate_cleanup_options(const CleanupOptions& o, int frame_count) {
   if (!std::isfinite(o.window_s) || o.window_s < 0.0) return "the window must be >= 0 seconds";
   if (!(o.max_reach > 0.0 && o.max_reach <= 1.0)) return "max_reach must be within (0, 1]";
+  if (!(o.strength >= 0.0 && o.strength <= 1.0)) return "the strength must be within [0, 1]";
   const int last = o.last_frame < 0 ? frame_count - 1 : o.last_frame;
   if (o.first_frame < 0 || last >= frame_count || o.first_frame > last + 1)
     return "the frame range is outside the motion";
@@ -217,6 +250,7 @@ Result<CleanupStats> clean_foot_contacts(Motion& motion, const BodyMap& map,
           std::string("the ") + body_part_name(foot.foot) + " chain has no thigh, shin and foot"};
     legs[side] = {chain[chain.size() - 3], chain[chain.size() - 2], chain.back()};
   }
+  if (options.strength == 0.0) return CleanupStats{};
   const int first = options.first_frame;
   const int last = options.last_frame < 0 ? n - 1 : options.last_frame;
   const int window = static_cast<int>(std::lround(options.window_s * motion.fps()));
@@ -250,11 +284,12 @@ Result<CleanupStats> clean_foot_contacts(Motion& motion, const BodyMap& map,
   for (int f = first; f <= last; ++f) {
     if (wmax[f] == 0.0) continue;
     const std::vector<Transform> before = raw.at(f);
+    const CleanedChannels unchanged = cleaned_channels(motion, f, legs);
     const double drop = std::max(needed[f], spread_drop[f] * wmax[f]);
     if (drop > 0.0) {
       motion.root_positions[f].y() -= drop;
       ++stats.root_lowered_frames;
-      stats.max_root_drop = std::max(stats.max_root_drop, drop);
+      stats.max_root_drop = std::max(stats.max_root_drop, options.strength * drop);
     }
     world_transforms(motion, f, xf);
     std::array<Vec3, 2> targets;
@@ -280,6 +315,7 @@ Result<CleanupStats> clean_foot_contacts(Motion& motion, const BodyMap& map,
       if (corr[side].weight[f] > 0.0 || drop > 0.0)
         stats.max_target_error = std::max(
             stats.max_target_error, (check[legs[side].ankle].translation - targets[side]).norm());
+    if (options.strength != 1.0) apply_strength(motion, f, legs, unchanged, options.strength);
   }
   return stats;
 }

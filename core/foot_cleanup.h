@@ -19,6 +19,14 @@
 //  * where a leg cannot reach (beyond `max_reach` of its length) the root is lowered (Y) by the
 //    largest drop either leg needs, spread smoothly (a running maximum, then a running mean, each
 //    over half a window: never less than needed, and only within the windows).
+//  * a strength s in [0, 1] (CleanupOptions::strength) fades the whole clean-up: each cleaned
+//    frame's changed channels (the root position, both legs' thigh, shin and ankle rotations) are
+//    moved the share s of the way from the raw frame to the fully cleaned one (lerp, slerp), so
+//    every frame is a continuous function of s; 1 is the full clean-up, 0 changes nothing (bit
+//    for bit). clean_blend() fades the clean-up out towards a single performer (blend_cleanup.h).
+//    The fade blends the results rather than scaling the corrections because the full clean-up
+//    is not continuous at a vanishing correction: a leg straighter than max_reach is bent back
+//    to it (and the root lowered) by any correction, however small.
 // Frames outside every contact and window are left bit for bit unchanged. The clean-up of a
 // frame range gives the same frames as the full clean-up within it.
 #pragma once
@@ -33,6 +41,7 @@ namespace kosei {
 struct CleanupOptions {
   double window_s = 0.15;    // blend-in/out time (seconds) before and after each contact
   double max_reach = 0.999;  // fraction of the leg's length the IK may stretch it to
+  double strength = 1.0;     // in [0, 1]: how far towards the full clean-up (see above)
   // Frames [first_frame, last_frame] are cleaned (last_frame -1: to the end); others are left
   // unchanged. For interactive use: the viewer recomputes only the frames it shows.
   int first_frame = 0;
@@ -41,14 +50,16 @@ struct CleanupOptions {
 
 // What a clean-up did.
 struct CleanupStats {
-  int frames_changed = 0;         // frames where some joint or the root changed
-  int root_lowered_frames = 0;    // frames with a lowered root
-  double max_root_drop = 0.0;     // file units
-  double max_target_error = 0.0;  // largest distance of an ankle from its target (file units)
+  int frames_changed = 0;       // frames where some joint or the root changed
+  int root_lowered_frames = 0;  // frames with a lowered root
+  double max_root_drop = 0.0;   // file units, after the strength
+  // Largest distance of an ankle from its target (file units) in the full-strength clean-up,
+  // before the strength: the accuracy of the pin.
+  double max_target_error = 0.0;
 };
 
-// Empty when the options are valid (window >= 0, max_reach in (0, 1], a frame range inside the
-// motion), otherwise the first problem.
+// Empty when the options are valid (window >= 0, max_reach in (0, 1], strength in [0, 1], a frame
+// range inside the motion), otherwise the first problem.
 std::string validate_cleanup_options(const CleanupOptions& options, int frame_count);
 
 // Cleans `motion` in place (see above). `contacts` are the motion's (their flags have

@@ -183,6 +183,57 @@ TEST(FootCleanup, FrameRangeGivesTheSameFrames) {
   }
 }
 
+// The strength fades the whole clean-up: 0 changes nothing, 1 is the clean-up without it, and in
+// between every changed frame moves part of the way, continuously in the strength.
+TEST(FootCleanup, StrengthFadesTheCleanUpContinuously) {
+  const Case& c = analysed("demo");
+  const Synthesiser s = blend_at(c, 0.5);
+  auto contacts = blend_contacts(c.analysis, s, c.contacts);
+  ASSERT_TRUE(contacts.ok());
+  const BodyMap& map = c.analysis.performers[c.analysis.reference].map;
+  const Motion& raw = s.motion();
+  auto cleaned_at = [&](double strength) {
+    Motion m = raw;
+    CleanupOptions o;
+    o.strength = strength;
+    EXPECT_TRUE(clean_foot_contacts(m, map, *contacts, o).ok());
+    return m;
+  };
+  auto largest_move = [&](const Motion& a, const Motion& b) {
+    double d = 0.0;
+    for (int f = 0; f < a.frame_count; ++f) {
+      const auto pa = world_positions(a, f), pb = world_positions(b, f);
+      for (size_t j = 0; j < pa.size(); ++j) d = std::max(d, (pa[j] - pb[j]).norm());
+    }
+    return d;
+  };
+  const Motion none = cleaned_at(0.0), whole = cleaned_at(1.0), half = cleaned_at(0.5);
+  Motion plain = raw;
+  ASSERT_TRUE(clean_foot_contacts(plain, map, *contacts).ok());
+  for (int f = 0; f < raw.frame_count; ++f) {
+    EXPECT_TRUE(same_frame(none, raw, f)) << "frame " << f;
+    EXPECT_TRUE(same_frame(whole, plain, f)) << "frame " << f;
+    // The root comes down half as far; unchanged frames stay unchanged.
+    EXPECT_NEAR(half.root_positions[f].y() - raw.root_positions[f].y(),
+                0.5 * (whole.root_positions[f].y() - raw.root_positions[f].y()), 1e-12);
+    if (same_frame(whole, raw, f)) {
+      EXPECT_TRUE(same_frame(half, raw, f)) << "frame " << f;
+    }
+  }
+  const double full = largest_move(raw, whole);
+  ASSERT_GT(full, 0.0);
+  EXPECT_GT(largest_move(raw, half), 0.4 * full);
+  EXPECT_LT(largest_move(raw, half), 0.6 * full);
+  // Continuous at 0 (no jump where the first correction appears) and at 1.
+  EXPECT_LT(largest_move(raw, cleaned_at(1e-6)), 2e-6 * full);
+  EXPECT_LT(largest_move(whole, cleaned_at(1.0 - 1e-6)), 2e-6 * full);
+  // Out of range.
+  Motion m = raw;
+  CleanupOptions bad;
+  bad.strength = 1.5;
+  EXPECT_FALSE(clean_foot_contacts(m, map, *contacts, bad).ok());
+}
+
 TEST(FootCleanup, RootComesDownWhenTheLegCannotReach) {
   // The demo's performer A with its contacts' ground levels 25 cm below where the feet are: the
   // legs cannot reach that far down, so the root is lowered, and only near the contacts.

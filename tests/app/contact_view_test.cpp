@@ -4,10 +4,12 @@
 // floor markers, and the script commands.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <memory>
 #include <random>
 #include <sstream>
+#include <string>
 
 #include "app/app_commands.h"
 #include "app/blend_editor.h"
@@ -21,8 +23,10 @@
 #include "app/script.h"
 #include "app/script_runner.h"
 #include "core/analysis.h"
+#include "core/blend_cleanup.h"
 #include "core/bvh.h"
 #include "core/foot_cleanup.h"
+#include "core/motion_height.h"
 #include "core/session.h"
 #include "tests/test_data.h"
 
@@ -162,6 +166,59 @@ TEST(ContactEditor, IncrementalCleaningEqualsTheFullCleanUp) {
   EXPECT_TRUE(differing_frames(editor.motion(), fully_cleaned(editor)).empty());
   // Single-slider edits of stop times and styles re-clean only part of the blend.
   EXPECT_GT(partial, 0);
+}
+
+// The largest distance between the world positions of the same joint on the frames both have.
+double max_displacement(const Motion& a, const Motion& b) {
+  double d = 0.0;
+  for (int f = 0; f < std::min(a.frame_count, b.frame_count); ++f) {
+    const std::vector<Vec3> pa = world_positions(a, f), pb = world_positions(b, f);
+    for (size_t j = 0; j < pa.size(); ++j) d = std::max(d, (pa[j] - pb[j]).norm());
+  }
+  return d;
+}
+
+// The editor follows kosei-cli blend near a performer: the clean-up fades out there
+// (core/blend_cleanup.h), so every ratio on performer A shows A's prepared motion, a slider
+// leaving 1 moves the blend little, and after every edit the blend shown is clean_blend()'s, bit
+// for bit, though the editor re-cleans incrementally where the strength stays the same.
+TEST(ContactEditor, TheCleanUpFadesOutTowardsAPerformerAsInTheCli) {
+  BlendEditor editor;
+  const RatioShape shape = *ratio_shape(*demo_analysis());
+  ASSERT_TRUE(editor.adopt(demo_analysis(), performer_ratios(shape, 0)).ok());
+  ASSERT_TRUE(editor.cleaned());
+  EXPECT_TRUE(differing_frames(editor.motion(), editor.raw_motion()).empty());
+  const Motion at_a = editor.motion();
+  const PerformerAnalysis& a = demo_analysis()->performers[0];
+  const double height = motion_height(a.motion, a.map);
+  auto expect_as_cli = [&](const std::string& what) {
+    auto cleaned =
+        clean_blend(*editor.analysis(), editor.synthesiser(), editor.performer_contacts());
+    ASSERT_TRUE(cleaned.ok());
+    EXPECT_TRUE(differing_frames(editor.motion(), cleaned->motion).empty()) << what;
+  };
+  // One style slider leaves 1, goes on into the blend and back.
+  for (double r : {0.9999, 0.99, 0.97, 0.9, 0.5, 0.4, 0.97, 1.0}) {
+    BlendRatios ratios = performer_ratios(shape, 0);
+    set_ratio_value(ratios, 0, Aspect::Style, 2, r);
+    ASSERT_TRUE(editor.set_ratios(ratios).ok());
+    expect_as_cli("style 2 at " + std::to_string(r));
+    if (r == 0.9999) {
+      EXPECT_LT(max_displacement(at_a, editor.motion()), 1e-3 * height);
+    }
+  }
+  EXPECT_TRUE(differing_frames(editor.motion(), at_a).empty());
+  // Every slider at once, and single sliders within the fade.
+  for (double r : {0.9999, 0.98, 0.5, 0.98}) {
+    ASSERT_TRUE(editor.set_ratios(uniform_ratios(shape, r, r, r)).ok());
+    expect_as_cli("all at " + std::to_string(r));
+    BlendRatios ratios = editor.ratios();
+    set_ratio_value(ratios, 0, Aspect::StopTime, 3, 0.3);
+    ASSERT_TRUE(editor.set_ratios(ratios).ok());
+    expect_as_cli("all at " + std::to_string(r) + ", stop time 3 at 0.3");
+  }
+  ASSERT_TRUE(editor.set_ratios(performer_ratios(shape, 0)).ok());
+  EXPECT_TRUE(differing_frames(editor.motion(), at_a).empty());
 }
 
 TEST(ContactEditor, ChangedBlendFramesCoverEverySegmentThatChanged) {

@@ -36,7 +36,7 @@ const CommandSpec kCommands[] = {
     {"session", ScriptOp::Session, "F", "session FILE"},
     {"mirror", ScriptOp::Mirror, "Ib", "mirror I on|off"},
     {"option effector", ScriptOp::OptionEffector, "e", "option effector NAME|per_part"},
-    {"option alpha", ScriptOp::OptionAlpha, "x", "option alpha X", 0.0, 1.0},
+    {"option alpha", ScriptOp::OptionAlpha, "x", "option alpha X", 0.0, 0.99},
     {"option beta", ScriptOp::OptionBeta, "x", "option beta X", 0.0, kInf},
     {"option gaussians", ScriptOp::OptionGaussians, "g", "option gaussians N|auto"},
     {"option smoothing_ms", ScriptOp::OptionSmoothing, "x", "option smoothing_ms X", 0.0, kInf},

@@ -87,7 +87,7 @@ void draw_analysis_options(AppState& state) {
   ImGui::SameLine();
   float alpha = static_cast<float>(s.alpha);
   ImGui::SetNextItemWidth(110.0f);
-  if (ImGui::SliderFloat("##alpha", &alpha, 0.0f, 1.0f, "alpha %.2f")) s.alpha = alpha;
+  if (ImGui::SliderFloat("##alpha", &alpha, 0.0f, 0.99f, "alpha %.2f")) s.alpha = alpha;
   editing = editing || ImGui::IsItemActive();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("DTW discount near the diagonal");
   ImGui::SameLine();

@@ -15,7 +15,7 @@ const char* const kAnalysisUsage =
     "                         or all\n"
     "  --align-on E           align on all (default: both hands and feet) or one of the above\n"
     "  --per-part             segment each limb from its own end effector\n"
-    "  --alpha X              DTW discount on the diagonal, 0..1 (default 0.5; 0 = classic DTW)\n"
+    "  --alpha X              DTW discount on the diagonal, 0 <= X < 1 (default 0.5; 0 = classic)\n"
     "  --beta Y               DTW time tolerance, >= 0 (default 44.4: 15% of the length)\n"
     "  --band N               DTW band half-width in frames (0 = full, default automatic)\n"
     "  --segments auto|N      number of Gaussians (default auto)\n"

@@ -105,7 +105,8 @@ Status validate_options(int count, const AnalysisOptions& o) {
                        std::to_string(count) + " performers (counting from 0)"};
   if (o.effectors.empty() && !o.per_part) return Error{"", 0, "no end effector chosen"};
   if (o.alignment_effectors.empty()) return Error{"", 0, "no end effector to align on"};
-  if (!(o.dtw.alpha >= 0.0 && o.dtw.alpha <= 1.0)) return Error{"", 0, "alpha must lie in [0, 1]"};
+  if (!(o.dtw.alpha >= 0.0 && o.dtw.alpha < 1.0))
+    return Error{"", 0, "alpha must lie in [0, 1): at 1 the diagonal would cost nothing"};
   if (!(o.dtw.beta >= 0.0) || !std::isfinite(o.dtw.beta))
     return Error{"", 0, "beta must be a finite number >= 0"};
   if (o.mixture.components < 0) return Error{"", 0, "number of segments must be >= 0"};
@@ -192,6 +193,13 @@ Result<std::vector<PerformerAnalysis>> prepare(std::vector<NamedMotion>& inputs,
   return out;
 }
 
+// "left_hand", or "left_hand + right_hand" for several effectors summed.
+std::string effectors_text(const std::vector<BodyPart>& parts) {
+  std::string out;
+  for (BodyPart p : parts) out.append(out.empty() ? "" : " + ").append(body_part_name(p));
+  return out.empty() ? "speed" : out + " speed";
+}
+
 // The effectors whose summed speed the body's list segments: all four limbs in per-part mode.
 std::vector<BodyPart> body_effectors(const AnalysisOptions& o) {
   if (o.per_part) return {kLimbParts.begin(), kLimbParts.end()};
@@ -235,10 +243,17 @@ Result<TimelineSegmentation> segment_timeline(const Timeline& timeline,
   TimelineSegmentation seg;
   seg.effectors = std::move(effectors);
   seg.speed_curve = timeline_speed(timeline, speeds);
-  auto mixture = fit_gaussian_mixture(seg.speed_curve, scaled_mixture(o.mixture, fps), threads);
+  const MixtureOptions mixture_options = scaled_mixture(o.mixture, fps);
+  auto mixture = fit_gaussian_mixture(seg.speed_curve, mixture_options, threads);
   if (!mixture) return mixture.error();
   seg.mixture = std::move(mixture.value());
   seg.boundaries = segment_by_mixture(seg.mixture, o.segmentation);
+  std::vector<std::vector<double>> contributions(speeds.size());
+  for (size_t k = 0; k < speeds.size(); ++k)
+    for (int s = 0; s < timeline.length(); ++s)
+      contributions[k].push_back(speeds[k][timeline.frame(s, static_cast<int>(k))]);
+  seg.confidence = boundary_confidences(contributions, seg.mixture, seg.boundaries, mixture_options,
+                                        o.segmentation, o.confidence, fps);
   stop_frames_of(timeline, seg.boundaries, frame_counts, seg.stop_frames, seg.performer_frames);
   seg.performer_speed = speeds;
   return seg;
@@ -389,6 +404,20 @@ std::vector<std::vector<int>> timeline_stop_frames(const Timeline& timeline,
   return out;
 }
 
+std::vector<double> TimelineSegmentation::stop_confidences(int k) const {
+  std::vector<double> out;
+  if (k < 0 || k >= static_cast<int>(stop_frames.size())) return out;
+  const std::vector<int>& stops = stop_frames[static_cast<size_t>(k)];
+  const int last = stops.empty() ? 0 : stops.back();
+  int previous = 0;
+  for (size_t b = 1; b + 1 < stops.size(); ++b) {
+    if (stops[b] <= previous || stops[b] >= last) continue;
+    previous = stops[b];
+    out.push_back(b < confidence.size() ? confidence[b] : 1.0);
+  }
+  return out;
+}
+
 std::vector<int> unique_stop_frames(const std::vector<int>& stops, int last) {
   std::vector<int> f = {0};
   for (int frame : stops)
@@ -474,6 +503,13 @@ Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions&
           segmentations[list].performer_frames[k];
     a.limbs.push_back(std::move(segmentations[list]));
   }
+  std::vector<const TimelineSegmentation*> fitted = {&a.body};
+  for (const TimelineSegmentation& s : a.limbs) fitted.push_back(&s);
+  for (const TimelineSegmentation* s : fitted)
+    if (!s->mixture.converged)
+      a.warnings.push_back("the Gaussian mixture of the " + effectors_text(s->effectors) +
+                           " did not converge in " + std::to_string(s->mixture.iterations) +
+                           " EM iterations; its boundaries may move with other settings");
   clock.lap("segmentation", 0.85);
 
   a.baseline =

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "core/body_map.h"
+#include "core/boundary_confidence.h"
 #include "core/decomposition.h"
 #include "core/dtw.h"
 #include "core/effector_velocity.h"
@@ -95,6 +96,7 @@ struct AnalysisOptions {
   // frame rate (default_analysis_mixture()).
   MixtureOptions mixture = default_analysis_mixture();
   MixtureSegmentOptions segmentation;
+  ConfidenceOptions confidence;  // of every boundary (boundary_confidence.h)
   BaselineOptions baseline;
   double placement_window_s = 0.5;  // start placement window for floor alignment
   AnalysisProgress progress;        // optional; not part of the analysis's result
@@ -144,13 +146,19 @@ struct TimelineSegmentation {
   std::vector<std::vector<double>> performer_speed;  // [k]: their normalised speed, k's frames
   std::vector<double> speed_curve;                   // summed normalised speed per timeline step
   GaussianMixture mixture;
-  SegmentBoundaries boundaries;  // in timeline steps
+  SegmentBoundaries boundaries;    // in timeline steps
+  std::vector<double> confidence;  // [b]: of boundaries entry b (boundary_confidences())
   // [k][b]: performer k's stop frame at boundary b (every boundary, 0 first and the last frame
   // last, non-decreasing: a boundary that lands on the previous one's frame repeats it), mapped
   // through the timeline (timeline_stop_frames()).
   std::vector<std::vector<int>> stop_frames;
   // [k]: stop_frames[k] without repeats, strictly increasing.
   std::vector<std::vector<int>> performer_frames;
+
+  // The confidences of performer k's interior stop frames (performer_frames[k] without its first
+  // and last), each the confidence of the first boundary that gave that frame; 1 where the
+  // segmentation has no confidences.
+  std::vector<double> stop_confidences(int k) const;
 
   // performer_speed[k], or no samples when there is none (a hand-built segmentation).
   std::span<const double> speed_of(int k) const {

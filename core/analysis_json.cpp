@@ -22,14 +22,23 @@ nlohmann::ordered_json segmentation_json(const TimelineSegmentation& s) {
   j["speed_curve"] = s.speed_curve;
   j["gaussians"] = gaussians_json(s.mixture);
   j["background_level"] = s.mixture.background_level;
-  j["segment_boundaries"] = s.boundaries.position;
+  nlohmann::ordered_json boundaries = nlohmann::ordered_json::array();
+  for (size_t b = 0; b < s.boundaries.position.size(); ++b) {
+    nlohmann::ordered_json frames = nlohmann::ordered_json::array();
+    for (const std::vector<int>& stops : s.stop_frames)
+      frames.push_back(b < stops.size() ? stops[b] : -1);
+    boundaries.push_back({{"position", s.boundaries.position[b]},
+                          {"confidence", b < s.confidence.size() ? s.confidence[b] : 1.0},
+                          {"frames", frames}});
+  }
+  j["segment_boundaries"] = boundaries;
   j["em_iterations"] = s.mixture.iterations;
   j["em_converged"] = s.mixture.converged;
   return j;
 }
 
 nlohmann::ordered_json performer_json(const PerformerAnalysis& p, const std::vector<int>& baseline,
-                                      bool per_part) {
+                                      const std::vector<double>& confidences, bool per_part) {
   nlohmann::ordered_json j;
   j["file"] = p.name;
   j["frames"] = p.motion.frame_count;
@@ -38,6 +47,7 @@ nlohmann::ordered_json performer_json(const PerformerAnalysis& p, const std::vec
   j["source_fps"] = p.source_fps;
   j["mirrored"] = p.mirrored;
   j["segment_frames"] = p.segment_frames;
+  j["stop_confidence"] = confidences;
   if (per_part) {
     nlohmann::ordered_json parts;
     for (BodyPart part : kLimbParts)
@@ -73,8 +83,9 @@ nlohmann::ordered_json analysis_json(const Analysis& a, const AnalysisJsonOption
   j["alignment_effectors"] = aligned;
   j["performers"] = nlohmann::ordered_json::array();
   for (size_t k = 0; k < a.performers.size(); ++k)
-    j["performers"].push_back(
-        performer_json(a.performers[k], a.baseline.performer_frames[k], per_part));
+    j["performers"].push_back(performer_json(a.performers[k], a.baseline.performer_frames[k],
+                                             a.body.stop_confidences(static_cast<int>(k)),
+                                             per_part));
   j["alignments"] = nlohmann::ordered_json::array();
   for (size_t k = 0; k < a.alignments.size(); ++k) {
     if (static_cast<int>(k) == a.reference)

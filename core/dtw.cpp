@@ -437,7 +437,8 @@ std::string validate(const FeatureView& a, const FeatureView& b, const DtwOption
   if (a.dims != b.dims)
     return "DTW: sequences have " + std::to_string(a.dims) + " and " + std::to_string(b.dims) +
            " values per frame";
-  if (!(o.alpha >= 0.0 && o.alpha <= 1.0)) return "DTW: alpha must lie in [0, 1]";
+  // alpha = 1 would make every match on the normalised diagonal free, whatever the features.
+  if (!(o.alpha >= 0.0 && o.alpha < 1.0)) return "DTW: alpha must lie in [0, 1)";
   if (!(o.beta >= 0.0 && std::isfinite(o.beta))) return "DTW: beta must be finite and >= 0";
   if (o.band < -1) return "DTW: band must be -1 (automatic), 0 (full) or a half-width > 0";
   return {};

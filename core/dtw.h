@@ -47,7 +47,8 @@ inline constexpr double kDtwDefaultBeta = 1.0 / (0.15 * 0.15);
 
 // Parameters of dtw_align().
 struct DtwOptions {
-  // Discount on the diagonal, 0 <= alpha <= 1. 0 gives classic DTW; 0.5 makes a match at equal
+  // Discount on the diagonal, 0 <= alpha < 1 (NOTES: at 1 a match on the diagonal would cost
+  // nothing whatever the features). 0 gives classic DTW; 0.5 makes a match at equal
   // normalised time cost half of the same match far from the diagonal.
   double alpha = 0.5;
   // Sharpness of the discount in normalised time units, beta >= 0 (see kDtwDefaultBeta).
@@ -83,7 +84,7 @@ struct DtwResult {
 };
 
 // Aligns `a` and `b` (both valid views with the same dims, |values| <= 1e100) with `options`
-// (0 <= alpha <= 1, beta >= 0 and finite, band >= -1).
+// (0 <= alpha < 1, beta >= 0 and finite, band >= -1).
 //
 // Ties between predecessors are broken deterministically: diagonal, then (k-1, l), then (k, l-1).
 // Automatic band: starts at ceil(0.1 * max(N, M)) frames, clamped to [64, 4096]; from 8192 frames

@@ -480,8 +480,46 @@ Samples weighted_samples(std::span<const double> curve, const MixtureOptions& o)
   return d;
 }
 
-// fit_gaussian_mixture() of the whole curve, after validation.
-GaussianMixture fit_whole(std::span<const double> curve, const MixtureOptions& options) {
+// The starting parameters of automatic K near a previous fit: every centre (a clear peak, in
+// order) takes the centre, sigma and mixing weight of the nearest component of `start` within 3 of
+// its sigmas that no nearer centre took (greedy by distance), or keeps its fresh start from
+// `fresh`; the weights are then scaled to sum to 1 - background again.
+Params warm_params(const Params& fresh, const GaussianMixture& start, const Bounds& bounds) {
+  Params p = fresh;
+  struct Pair {
+    double distance;
+    int centre, component;
+  };
+  std::vector<Pair> pairs;
+  for (int i = 0; i < p.size(); ++i)
+    for (int c = 0; c < static_cast<int>(start.components.size()); ++c) {
+      const GaussianComponent& g = start.components[c];
+      const double d = std::abs(g.centre - p.centre[i]);
+      if (d <= 3.0 * g.sigma) pairs.push_back({d, i, c});
+    }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
+    return a.distance < b.distance || (a.distance == b.distance && a.centre < b.centre);
+  });
+  std::vector<bool> taken_centre(p.size(), false), taken(start.components.size(), false);
+  for (const Pair& q : pairs) {
+    if (taken_centre[q.centre] || taken[q.component]) continue;
+    taken_centre[q.centre] = taken[q.component] = true;
+    const GaussianComponent& g = start.components[q.component];
+    p.centre[q.centre] = g.centre;
+    p.sigma[q.centre] = std::clamp(g.sigma, bounds.sigma_min, bounds.sigma_max);
+    p.weight[q.centre] = g.weight;
+  }
+  double total = 0.0;
+  for (double w : p.weight) total += w;
+  if (total > 0.0)
+    for (double& w : p.weight) w *= (1.0 - p.background) / total;
+  return p;
+}
+
+// fit_gaussian_mixture() of the whole curve, after validation; automatic K starts near `start`
+// when one is given (refit_gaussian_mixture()).
+GaussianMixture fit_whole(std::span<const double> curve, const MixtureOptions& options,
+                          const GaussianMixture* start = nullptr) {
   const Samples data = weighted_samples(curve, options);
   if (!(data.mass > 0.0)) {
     GaussianMixture empty;
@@ -498,8 +536,9 @@ GaussianMixture fit_whole(std::span<const double> curve, const MixtureOptions& o
     return to_mixture(fit_k(data, xs, peaks, options.components, floor_level, options), data);
   const Bounds bounds = bounds_for(options, data.length);
   const std::vector<double> centres = clear_peak_centres(xs, peaks, options);
-  return to_mixture(
-      run_em(data, initial_params(xs, centres, data, bounds, floor_level), bounds, options), data);
+  Params p = initial_params(xs, centres, data, bounds, floor_level);
+  if (start != nullptr) p = warm_params(p, *start, bounds);
+  return to_mixture(run_em(data, std::move(p), bounds, options), data);
 }
 
 // The windows of a windowed fit: start[i] of each window of `length` samples, and cut[i], the
@@ -609,6 +648,15 @@ Result<GaussianMixture> fit_gaussian_mixture(std::span<const double> curve,
   if (!windowed) return fit_whole(curve, options);
   if (threads <= 0) threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   return fit_windowed(curve, options, threads);
+}
+
+Result<GaussianMixture> refit_gaussian_mixture(std::span<const double> curve,
+                                               const GaussianMixture& start,
+                                               const MixtureOptions& options) {
+  if (auto e = validate(curve, options); !e.empty()) return Error{{}, 0, e};
+  MixtureOptions automatic = options;
+  automatic.components = 0;
+  return fit_whole(curve, automatic, &start);
 }
 
 double component_value(const GaussianComponent& c, double t) {

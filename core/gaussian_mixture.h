@@ -43,7 +43,7 @@ struct MixtureOptions {
   // the smoothed curve. Both are ratios, so the choice does not depend on the curve's units, its
   // length, its sampling rate or its tempo.
   double clear_relative = 0.3;
-  double clear_absolute = 0.25;
+  double clear_absolute = 0.15;
   // Bounds on every sigma, in samples: sigma_min > 0, and sigma_max >= sigma_min or 0 for no
   // upper bound (the default: a movement may last as long as it does).
   double sigma_min = 2.0;
@@ -121,6 +121,15 @@ struct GaussianMixture {
 // not depend on it.
 Result<GaussianMixture> fit_gaussian_mixture(std::span<const double> curve,
                                              const MixtureOptions& options = {}, int threads = 1);
+
+// fit_gaussian_mixture() with automatic K of a curve close to one fitted before (a perturbed copy
+// of it, samples in the same units): the same clear peaks choose K, but each starts from the
+// nearest component of `start` within 3 of its sigmas (greedily by distance, each component once)
+// instead of from the curve's shape, so EM needs few iterations; never windowed. Errors: those
+// of fit_gaussian_mixture().
+Result<GaussianMixture> refit_gaussian_mixture(std::span<const double> curve,
+                                               const GaussianMixture& start,
+                                               const MixtureOptions& options = {});
 
 // A exp(-(t - c)^2 / (2 sigma^2)).
 double component_value(const GaussianComponent& component, double t);

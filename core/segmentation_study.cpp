@@ -19,9 +19,9 @@ const std::vector<int>& method_frames(const Analysis& a, int k, BoundaryMethod m
                                       : a.baseline.performer_frames[k];
 }
 
-// Confidences of performer k's interior stop times: the analysis has none yet, so every stop
-// time counts as confident.
+// Confidences of performer k's interior stop times (1 for the baseline, which has none).
 std::vector<double> method_confidences(const Analysis& a, int k, BoundaryMethod m) {
+  if (m == BoundaryMethod::Mixture) return a.body.stop_confidences(k);
   const std::vector<int>& frames = method_frames(a, k, m);
   return std::vector<double>(frames.size() >= 2 ? frames.size() - 2 : 0, 1.0);
 }

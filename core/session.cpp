@@ -346,7 +346,7 @@ void read_analysis(const Reader& r, const Json& j, const fs::path& folder, Sessi
     read_effectors(r, j["alignment_effectors"], p + "/alignment_effectors", o.alignment_effectors);
   if (j.contains("per_part")) o.per_part = r.boolean(j["per_part"], p + "/per_part");
   if (j.contains("alpha")) o.dtw.alpha = r.number(j["alpha"], p + "/alpha");
-  if (!(o.dtw.alpha >= 0.0 && o.dtw.alpha <= 1.0)) r.fail(p + "/alpha", "alpha must lie in [0, 1]");
+  if (!(o.dtw.alpha >= 0.0 && o.dtw.alpha < 1.0)) r.fail(p + "/alpha", "alpha must lie in [0, 1)");
   if (j.contains("beta")) o.dtw.beta = r.number(j["beta"], p + "/beta");
   if (!(o.dtw.beta >= 0.0)) r.fail(p + "/beta", "beta must be >= 0");
   if (j.contains("band")) o.dtw.band = r.integer(j["band"], p + "/band");

@@ -89,6 +89,28 @@ TEST(Analysis, RefusesBadInputsWithClearMessages) {
   o = {};
   o.dtw.alpha = 1.5;
   EXPECT_FALSE(analyze(demo_inputs(), o).ok());
+  // alpha = 1 would make every match on the diagonal free (NOTES: alpha < 1).
+  o.dtw.alpha = 1.0;
+  r = analyze(demo_inputs(), o);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().what(), "alpha must lie in [0, 1): at 1 the diagonal would cost nothing");
+  o.dtw.alpha = 0.99;
+  EXPECT_TRUE(analyze(demo_inputs(), o).ok());
+}
+
+TEST(Analysis, AnEmFitStoppedBeforeConvergenceIsAWarning) {
+  AnalysisOptions o;
+  o.mixture.max_iterations = 3;
+  auto r = analyze(demo_inputs(), o);
+  ASSERT_TRUE(r.ok()) << r.error().what();
+  EXPECT_FALSE(r->body.mixture.converged);
+  ASSERT_FALSE(r->warnings.empty());
+  EXPECT_NE(r->warnings.back().find("left_hand speed did not converge in"), std::string::npos)
+      << r->warnings.back();
+  auto fine = analyze(demo_inputs());
+  ASSERT_TRUE(fine.ok());
+  EXPECT_TRUE(fine->body.mixture.converged);
+  EXPECT_TRUE(fine->warnings.empty());
 }
 
 TEST(Analysis, IdenticalInputsGiveTheDiagonalPath) {

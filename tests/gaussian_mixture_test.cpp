@@ -191,8 +191,9 @@ TEST(GaussianMixture, AutomaticKIsStableUnderNoiseAndSmoothing) {
   }
   const std::vector<double> noisy = with_noise(clean, 0.05, 11);
   // (A smoothing of 8 samples, 40-57% of the overlapping pairs' sigmas, fills their dips: they
-  // are no longer clear peaks.)
-  for (double smoothing : {0.0, 1.0, 2.0, 4.0}) {
+  // are no longer clear peaks. Without any, white noise of 5% of the peaks makes clear peaks of
+  // its own at the 15% level: speed curves are always smoothed, see default_analysis_mixture().)
+  for (double smoothing : {1.0, 2.0, 4.0}) {
     MixtureOptions o;
     o.init_smoothing = smoothing;
     EXPECT_EQ(fit(noisy, o).components.size(), kBumps.size()) << "smoothing " << smoothing;

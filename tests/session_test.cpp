@@ -130,7 +130,7 @@ TEST(Session, ErrorsNameTheFileAndLine) {
   EXPECT_EQ(parse_error(head + ",\n  \"analysis\": {\n    \"alpah\": 0.2\n  }\n}"),
             "/x/s.json:5: unknown key 'alpah' in '/analysis'");
   EXPECT_EQ(parse_error(head + ",\n  \"analysis\": {\"alpha\": 1.5}\n}"),
-            "/x/s.json:4: alpha must lie in [0, 1]");
+            "/x/s.json:4: alpha must lie in [0, 1)");
   EXPECT_EQ(parse_error(head + ",\n  \"analysis\": {\"reference\": 2}\n}"),
             "/x/s.json:4: reference 2 is not an input (0 to 1)");
   EXPECT_EQ(parse_error(head + ",\n  \"analysis\": {\"effectors\": [\"left_hand\", \"nose\"]}\n}"),

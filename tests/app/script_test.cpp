@@ -169,7 +169,7 @@ TEST(ScriptParse, ErrorsNameFileLineAndProblem) {
       {"option colour red\n", ":1: unknown command 'option colour'"},
       {"option effector head\n", ":1: option effector: unknown effector 'head'"},
       {"option gaussians many\n", ":1: option gaussians: expected an integer >= 1 or 'auto'"},
-      {"option alpha 1.5\n", ":1: option alpha: value 1.5 is outside [0, 1]"},
+      {"option alpha 1.5\n", ":1: option alpha: value 1.5 is outside [0, 0.99]"},
       {"seek -1\n", ":1: seek: value -1 is outside [0, inf]"},
       {"load \"unterminated.bvh\n", ":1: unterminated double quote"},
       {"measure_slider style 0 0 1\n", ":1: measure_slider: wrong number of arguments (4)"},

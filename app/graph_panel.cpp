@@ -24,7 +24,7 @@ ImU32 colour_u32(const glm::vec3& c, float alpha = 1.0f) {
 const ImU32 kSumColour = IM_COL32(235, 236, 240, 255);
 const ImU32 kCurveColour = IM_COL32(150, 156, 170, 255);
 const ImU32 kGaussianColour = IM_COL32(176, 132, 255, 255);
-const ImU32 kSegmentColour = IM_COL32(255, 255, 255, 70);
+const ImU32 kSegmentColour = IM_COL32(255, 255, 255, 200);
 const ImU32 kBaselineColour = IM_COL32(120, 220, 150, 230);
 const ImU32 kCursorColour = IM_COL32(255, 92, 92, 230);
 const ImU32 kHoverColour = IM_COL32(255, 255, 255, 26);
@@ -89,6 +89,41 @@ void segment_tooltip(int segment, const std::vector<int>& bounds, double fps, co
     ImGui::SetTooltip("segment %d: %s %d - %d", segment + 1, unit, a, b);
 }
 
+// A boundary line's colour: `rgb` with an opacity that grows with the boundary's confidence
+// (faint below 0.5, full at 1), so the sure boundaries stand out.
+ImU32 confidence_colour(const glm::vec3& rgb, double confidence) {
+  const double c = std::clamp(confidence, 0.0, 1.0);
+  return colour_u32(rgb, static_cast<float>(0.08 + 0.92 * c * c));
+}
+
+// The boundary (index into `positions`, x units of `area`) within 4 pixels of the mouse, or -1.
+int hover_boundary(const PlotArea& area, std::span<const double> positions) {
+  const ImVec2 mouse = ImGui::GetIO().MousePos;
+  if (!area.contains(mouse) || !ImGui::IsWindowHovered()) return -1;
+  int best = -1;
+  float nearest = 4.0f;
+  for (size_t b = 0; b < positions.size(); ++b) {
+    const float d = std::abs(area.px(positions[b]) - mouse.x);
+    if (d <= nearest) nearest = d, best = static_cast<int>(b);
+  }
+  return best;
+}
+
+// Draws interior boundaries at `positions` (x units of `area`) with their confidences (entries
+// beyond `confidence` count as 1); shows the hovered one's confidence. True when one is hovered.
+bool draw_boundaries(ImDrawList* draw, const PlotArea& area, std::span<const double> positions,
+                     std::span<const double> confidence, const glm::vec3& rgb, const char* unit) {
+  for (size_t b = 0; b < positions.size(); ++b) {
+    const double c = b < confidence.size() ? confidence[b] : 1.0;
+    draw_vline(draw, area, positions[b], confidence_colour(rgb, c), c >= 0.5 ? 1.5f : 1.0f);
+  }
+  const int h = hover_boundary(area, positions);
+  if (h < 0) return false;
+  const double c = static_cast<size_t>(h) < confidence.size() ? confidence[h] : 1.0;
+  ImGui::SetTooltip("boundary at %s %.1f: confidence %.2f", unit, positions[h], c);
+  return true;
+}
+
 // (a) One performer's effector speed over its own frames.
 int speed_plot(ImDrawList* draw, const AppState& state, const Analysis& a, int k, ImVec2 lo,
                ImVec2 hi, const Cursor& cursor) {
@@ -104,11 +139,14 @@ int speed_plot(ImDrawList* draw, const AppState& state, const Analysis& a, int k
                 std::max(0, static_cast<int>(p.segment_frames.size()) - 1));
   draw_axes(draw, area, title, "frame", true, colour_u32(colour));
   shade_segment(draw, area, p.segment_frames, state.analysis.hovered_segment);
-  for (int f : p.segment_frames) draw_vline(draw, area, f, colour_u32(colour, 0.45f), 1.0f);
+  std::vector<double> interior;
+  for (size_t b = 1; b + 1 < p.segment_frames.size(); ++b) interior.push_back(p.segment_frames[b]);
   draw_samples(draw, area, speed, 0.0, 1.0, colour_u32(colour), 2.0f);
+  const bool on_line =
+      draw_boundaries(draw, area, interior, a.body.stop_confidences(k), colour, "frame");
   draw_vline(draw, area, cursor.frames[static_cast<size_t>(k)], kCursorColour, 2.0f);
   const int hovered = hover_segment(area, p.segment_frames);
-  if (hovered >= 0) segment_tooltip(hovered, p.segment_frames, a.fps, "frames");
+  if (hovered >= 0 && !on_line) segment_tooltip(hovered, p.segment_frames, a.fps, "frames");
   return hovered;
 }
 
@@ -134,7 +172,6 @@ int mixture_plot(ImDrawList* draw, const AppState& state, const Analysis& a, ImV
                 static_cast<int>(body.mixture.components.size()));
   draw_axes(draw, area, title, "", true);
   shade_segment(draw, area, body.boundaries.index, state.analysis.hovered_segment);
-  for (double b : body.boundaries.position) draw_vline(draw, area, b, kSegmentColour, 1.0f);
   for (double b : a.baseline.boundaries.position)
     draw_vline(draw, area, b, kBaselineColour, 1.5f, 0.08f);
   draw_samples(draw, area, curve, 0.0, 1.0, kCurveColour, 1.0f);
@@ -144,15 +181,24 @@ int mixture_plot(ImDrawList* draw, const AppState& state, const Analysis& a, ImV
     draw_function(
         draw, area, [&g](double t) { return component_value(g, t); }, kGaussianColour, 1.0f,
         g.centre - 5.0 * g.sigma, g.centre + 5.0 * g.sigma);
+  const std::span<const double> interior =
+      body.boundaries.position.size() > 2 ? std::span<const double>(body.boundaries.position)
+                                                .subspan(1, body.boundaries.position.size() - 2)
+                                          : std::span<const double>();
+  const std::span<const double> confidence =
+      body.confidence.size() > 2
+          ? std::span<const double>(body.confidence).subspan(1, body.confidence.size() - 2)
+          : std::span<const double>();
+  const bool on_line = draw_boundaries(draw, area, interior, confidence, glm::vec3(1.0f), "step");
   draw_vline(draw, area, cursor.step, kCursorColour, 2.0f);
   const LegendEntry legend[] = {{"speed", kCurveColour, 1.5f},
                                 {"Gaussians", kGaussianColour, 1.5f},
                                 {"sum", kSumColour, 3.0f},
-                                {"segments", kSegmentColour, 1.5f},
+                                {"boundaries (opacity: confidence)", kSegmentColour, 1.5f},
                                 {"speed minima", kBaselineColour, 2.0f}};
   draw_legend(draw, area, legend, area.lo.x + ImGui::CalcTextSize(title).x + 16.0f);
   const int hovered = hover_segment(area, body.boundaries.index);
-  if (hovered >= 0) segment_tooltip(hovered, body.boundaries.index, 0.0, "steps");
+  if (hovered >= 0 && !on_line) segment_tooltip(hovered, body.boundaries.index, 0.0, "steps");
   return hovered;
 }
 

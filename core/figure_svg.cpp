@@ -183,8 +183,17 @@ void open_clipped(SvgDocument& doc, const PlotRect& r, const std::string& id) {
   doc.open_group(svg_attr("clip-path", "url(#" + id + ")"));
 }
 
-void segment_line(SvgDocument& doc, const PlotRect& r, double x) {
-  doc.line({r.px(x), r.top}, {r.px(x), r.bottom()}, svg_attr("class", "segment"));
+// A segment boundary; its confidence (boundary_confidence.h) as the line's opacity and in a
+// data-confidence attribute.
+void segment_line(SvgDocument& doc, const PlotRect& r, double x, double confidence = 1.0) {
+  const double c = std::clamp(confidence, 0.0, 1.0);
+  char opacity[32], value[32];
+  std::snprintf(opacity, sizeof opacity, "%.2f", 0.08 + 0.92 * c * c);
+  std::snprintf(value, sizeof value, "%.3f", c);
+  doc.line({r.px(x), r.top}, {r.px(x), r.bottom()},
+           svg_attr("class", "segment") +
+               (c < 1.0 ? svg_attr("stroke-opacity", opacity) + svg_attr("data-confidence", value)
+                        : std::string()));
 }
 
 void open_segment_group(SvgDocument& doc) {
@@ -233,7 +242,12 @@ void speed_panel(SvgDocument& doc, const Analysis& a, int k, const Box& box, con
   doc.rect(r.left, r.top - 16.0, 9.0, 9.0, svg_attr("fill", s.colours[static_cast<size_t>(k)]));
   open_clipped(doc, r, "clip-" + id);
   open_segment_group(doc);
-  for (int f : p.segment_frames) segment_line(doc, r, f * s.frame_scale);
+  const std::vector<double> sure = a.body.stop_confidences(k);
+  for (size_t b = 0; b < p.segment_frames.size(); ++b) {
+    const bool interior = b > 0 && b + 1 < p.segment_frames.size();
+    segment_line(doc, r, p.segment_frames[b] * s.frame_scale,
+                 interior && b - 1 < sure.size() ? sure[b - 1] : 1.0);
+  }
   doc.close_group();
   doc.path(decimated_samples(speed, 0.0, s.frame_scale, r),
            svg_attr("class", "speed") + stroke(s.colours[static_cast<size_t>(k)], 1.4) +
@@ -289,7 +303,9 @@ void mixture_panel(SvgDocument& doc, const Analysis& a, const Box& box) {
   draw_axes(doc, r, title, "timeline step");
   open_clipped(doc, r, "clip-mixture");
   open_segment_group(doc);
-  for (double b : body.boundaries.position) segment_line(doc, r, b);
+  for (size_t b = 0; b < body.boundaries.position.size(); ++b)
+    segment_line(doc, r, body.boundaries.position[b],
+                 b < body.confidence.size() ? body.confidence[b] : 1.0);
   doc.close_group();
   draw_baseline(doc, r, a);
   // The sum thick and light underneath, the measured curve and each Gaussian thin on top of it:

@@ -1,7 +1,12 @@
 // Whole-pipeline timings at the default size: the built-in demo pair (about 1,200 frames each at
 // 120 Hz), the salsa pair (1,197 frames, performer 1 mirrored) and the three Bandai walks (30 fps,
-// K = 3), the last two with one thread and with the automatic choice (AnalysisOptions::threads).
+// K = 3), the last two with one thread and with the automatic choice (AnalysisOptions::threads);
+// and, one thread with each stage's mean milliseconds as counters (Analysis::timings), the salsa
+// pair and the salsa pair slowed to 1,690 frames (bench/long_performance.h: tempo_scaled()).
 #include <benchmark/benchmark.h>
+
+#include <map>
+#include <string>
 
 #include "bench/long_performance.h"
 #include "core/analysis.h"
@@ -43,6 +48,42 @@ void BM_AnalyzeSalsaPair(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_AnalyzeSalsaPair)->ArgName("threads")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+
+// Analyses `inputs` (performer 1 mirrored) on one thread, reporting every stage's mean time.
+void analyze_with_stage_counters(benchmark::State& state, const std::vector<NamedMotion>& inputs) {
+  AnalysisOptions o;
+  o.mirrored = {1};
+  o.threads = 1;
+  std::map<std::string, double> stage_ms;
+  for (auto _ : state) {
+    auto r = analyze(inputs, o);
+    if (!r) {
+      state.SkipWithError(r.error().what().c_str());
+      return;
+    }
+    for (const StageTiming& t : r->timings) stage_ms[t.stage] += t.ms;
+    benchmark::DoNotOptimize(r);
+  }
+  for (const auto& [stage, ms] : stage_ms)
+    state.counters[stage + "_ms"] = benchmark::Counter(ms, benchmark::Counter::kAvgIterations);
+}
+
+void BM_AnalyzeSalsaStages(benchmark::State& state) {
+  analyze_with_stage_counters(
+      state, shared_inputs({"cmu-salsa/60_10_scaled.bvh", "cmu-salsa/61_10_scaled.bvh"}));
+}
+BENCHMARK(BM_AnalyzeSalsaStages)->Unit(benchmark::kMillisecond);
+
+// Argument: frames per performer.
+void BM_AnalyzeSlowSalsaStages(benchmark::State& state) {
+  auto inputs = slow_salsa_pair(static_cast<int>(state.range(0)));
+  if (!inputs) {
+    state.SkipWithError(inputs.error().what().c_str());
+    return;
+  }
+  analyze_with_stage_counters(state, *inputs);
+}
+BENCHMARK(BM_AnalyzeSlowSalsaStages)->ArgName("frames")->Arg(1690)->Unit(benchmark::kMillisecond);
 
 // Argument: threads (0 = hardware concurrency).
 void BM_AnalyzeBandaiWalks(benchmark::State& state) {

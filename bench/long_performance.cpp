@@ -55,6 +55,26 @@ Motion long_performance(const Motion& take, int frames, double phase) {
   return out;
 }
 
+Motion tempo_scaled(const Motion& take, int frames) {
+  Motion slowed = take;
+  // The duration (frames - 1) frame times; the tiny excess keeps the last frame from rounding
+  // away, and resample() cuts at the last frame at or before the duration.
+  slowed.frame_time = take.frame_time * (frames - 1) / (take.frame_count - 1) * (1.0 + 1e-12);
+  Motion out = resample(slowed, take.fps());
+  out.frame_time = take.frame_time;
+  return out;
+}
+
+Result<std::vector<NamedMotion>> slow_salsa_pair(int frames) {
+  std::vector<NamedMotion> out;
+  for (const char* file : {"cmu-salsa/60_10_scaled.bvh", "cmu-salsa/61_10_scaled.bvh"}) {
+    auto take = load_bvh(shared_data(file));
+    if (!take) return take.error();
+    out.push_back({shared_data(file), tempo_scaled(*take, frames)});
+  }
+  return out;
+}
+
 Result<std::vector<NamedMotion>> long_salsa_pair(int frames) {
   std::vector<NamedMotion> out;
   const char* files[] = {"cmu-salsa/60_10_scaled.bvh", "cmu-salsa/61_10_scaled.bvh"};

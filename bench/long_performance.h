@@ -21,6 +21,15 @@ std::string shared_data(const std::string& relative);
 // frames >= 2.
 Motion long_performance(const Motion& take, int frames, double phase);
 
+// `take` played at a constant speed so that it lasts `frames` frames at its own rate (resampled:
+// 1,690 frames from the 1,197-frame salsa take is 1200/1690 of its tempo). Preconditions: take
+// valid with >= 2 frames, frames >= 2.
+Motion tempo_scaled(const Motion& take, int frames);
+
+// The salsa pair (60_10 lead, 61_10 follower) each played at the tempo that gives `frames`
+// frames (tempo_scaled()), named like the source files. Errors: a file that cannot be read.
+Result<std::vector<NamedMotion>> slow_salsa_pair(int frames);
+
 // The salsa pair (60_10 lead, 61_10 follower) lengthened to `frames` frames each with different
 // phases, named like the source files. Errors: a file that cannot be read.
 Result<std::vector<NamedMotion>> long_salsa_pair(int frames);

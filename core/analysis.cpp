@@ -240,46 +240,26 @@ std::vector<std::vector<double>> performer_speeds(const std::vector<PerformerAna
   return out;
 }
 
-// The index of the segment of `keys` holding frame t, searching on from segment k (as
-// recompose() does).
-size_t key_segment(const std::vector<BoundaryKey>& keys, double t, size_t k) {
-  while (k + 2 < keys.size() && t >= keys[k + 1].frame) ++k;
-  return k;
-}
-
-// The segment parameter of frame t in segment k of `keys`, clamped to [0, 1].
-double key_parameter(const std::vector<BoundaryKey>& keys, size_t k, double t) {
-  if (keys.size() < 2) return 0.0;
-  return std::clamp(segment_parameter(t, keys[k].frame, keys[k + 1].frame), 0.0, 1.0);
-}
-
 // The largest angle between the motion's rotations and the recomposed ones, and the largest root
-// position difference. The recomposed values are recompose(m, d)'s (the same operations, so the
-// same bits), computed frame by frame instead of as a whole copy of the motion: on a 10 minute
-// performance that copy was the largest transient allocation of the analysis.
+// position difference. The recomposed values are recompose(m, d)'s (the same operations on the
+// same BasicCursor values, so the same bits), computed frame by frame instead of as a whole copy
+// of the motion: on a 10 minute performance that copy was the largest transient allocation of
+// the analysis.
 std::pair<double, double> reconstruction_error(const Motion& m, const Decomposition& d) {
   const int joints = d.joint_count;
-  std::vector<size_t> segment(static_cast<size_t>(joints), 0);
-  double angle = 0.0, root = 0.0;
+  std::vector<BasicCursor> cursors = basic_cursors(d);
+  LargestAngle angle;
+  double root = 0.0;
   for (int f = 0; f < d.frame_count; ++f)
     for (int j = 0; j < joints; ++j) {
-      const std::vector<BoundaryKey>& keys = d.keys[j];
-      const size_t k = segment[j] = key_segment(keys, f, segment[j]);
-      const double s = key_parameter(keys, k, f);
-      const Quat basic = keys.size() < 2
-                             ? keys.front().rotation
-                             : basic_key_rotation(keys[k], keys[k + 1], s, d.heading_joint[j] != 0);
+      BasicCursor& c = cursors[j];
+      c.seek(f);
       const size_t i = static_cast<size_t>(f) * joints + j;
-      const Quat back = (basic * d.style[i]).normalized();
-      angle = std::max(angle, quat_angle_between(m.rotations[i], back));
-      if (j == 0) {
-        const Vec3 basic_root =
-            keys.size() < 2 ? keys.front().translation
-                            : basic_translation(keys[k].translation, keys[k + 1].translation, s);
-        root = std::max(root, (m.root_positions[f] - (basic_root + d.root_style[f])).norm());
-      }
+      angle.add(m.rotations[i], (c.rotation() * d.style[i]).normalized());
+      if (j == 0)
+        root = std::max(root, (m.root_positions[f] - (c.translation() + d.root_style[f])).norm());
     }
-  return {angle, root};
+  return {angle.value(), root};
 }
 
 Status decompose_performer(PerformerAnalysis& p) {

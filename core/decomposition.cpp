@@ -102,19 +102,26 @@ Quat positive_w(const Quat& q) {
   return q.w() < 0.0 ? Quat(-q.coeffs()) : q;
 }
 
-// Fills the style of one joint (rotation and translation) from its keys.
-void joint_style(const Motion& m, Decomposition& d, int joint) {
+// Fills the style (rotation and translation) of every joint at frame f; cursors[j] is joint j's.
+void frame_style(const Motion& m, Decomposition& d, std::vector<BasicCursor>& cursors, int f) {
   const int joints = d.joint_count;
-  const bool translated = !d.translation_style.empty() && joint > 0;
-  size_t k = 0;
-  for (int f = 0; f < m.frame_count; ++f) {
-    k = segment_of(d.keys[joint], f, k);
-    const size_t i = static_cast<size_t>(f) * joints + joint;
-    d.style[i] = positive_w(basic_rotation_in(d, joint, k, f).conjugate() * m.rotations[i]);
-    const Vec3 residual = m.local_translation(f, joint) - basic_translation_in(d, joint, k, f);
-    if (joint == 0) d.root_style[f] = residual;
-    if (translated) d.translation_style[i] = residual;
+  const bool translated = !d.translation_style.empty();
+  for (int j = 0; j < joints; ++j) {
+    BasicCursor& c = cursors[j];
+    c.seek(f);
+    const size_t i = static_cast<size_t>(f) * joints + j;
+    d.style[i] = positive_w(c.rotation().conjugate() * m.rotations[i]);
+    if (j == 0)
+      d.root_style[f] = m.root_positions[f] - c.translation();
+    else if (translated)
+      d.translation_style[i] = m.translations[i] - c.translation();
   }
+}
+
+// basic_heading_rotation(a, b, s) with the arc of the tilts, slerp_arc(a.tilt, b.tilt), given.
+Quat heading_rotation_on(double a_heading, double b_heading, const SlerpArc& tilts, double s) {
+  const double h = a_heading + s * (b_heading - a_heading);
+  return (yaw(h) * slerp_on(tilts, s)).normalized();
 }
 
 }  // namespace
@@ -138,8 +145,7 @@ Quat join_heading(const HeadingTilt& split) {
 }
 
 Quat basic_heading_rotation(const HeadingTilt& a, const HeadingTilt& b, double s) {
-  const double h = a.heading + s * (b.heading - a.heading);
-  return (yaw(h) * quat_slerp_shortest(a.tilt, b.tilt, s)).normalized();
+  return heading_rotation_on(a.heading, b.heading, slerp_arc(a.tilt, b.tilt), s);
 }
 
 Vec3 basic_translation(const Vec3& p0, const Vec3& p1, double s) {
@@ -227,11 +233,13 @@ Result<Decomposition> decompose(const Motion& motion, const BodyMap& map,
   d.root_style.resize(frames);
   if (!motion.translations.empty())
     d.translation_style.assign(static_cast<size_t>(frames) * joints, Vec3::Zero());
-  for (int j = 0; j < joints; ++j) {
+  for (int j = 0; j < joints; ++j)
     d.keys[j] = joint_keys(motion, j, boundaries.lists[boundaries.list_of_joint[j]],
                            d.heading_joint[j] != 0);
-    joint_style(motion, d, j);
-  }
+  // Frame by frame (the arrays are frame-major): each style is the same computation as joint by
+  // joint, so the order does not change a bit.
+  std::vector<BasicCursor> cursors = basic_cursors(d);
+  for (int f = 0; f < frames; ++f) frame_style(motion, d, cursors, f);
   return d;
 }
 
@@ -263,6 +271,46 @@ Vec3 basic_translation_at(const Decomposition& d, int joint, double t) {
   return basic_translation_in(d, joint, segment_of(d.keys[joint], t, 0), t);
 }
 
+BasicCursor::BasicCursor(const Decomposition& d, int joint)
+    : keys_(&d.keys[joint]), heading_(d.heading_joint[joint] != 0) {
+  if (keys_->size() >= 2) enter(0);
+}
+
+void BasicCursor::enter(size_t segment) {
+  const BoundaryKey& a = (*keys_)[segment];
+  const BoundaryKey& b = (*keys_)[segment + 1];
+  segment_ = segment;
+  arc_ = heading_ ? slerp_arc(a.tilt, b.tilt) : slerp_arc(a.rotation, b.rotation);
+}
+
+void BasicCursor::seek(double t) {
+  const std::vector<BoundaryKey>& keys = *keys_;
+  if (keys.size() < 2) return;
+  if (const size_t k = segment_of(keys, t, segment_); k != segment_) enter(k);
+  s_ = parameter_in(keys, segment_, t);
+}
+
+// basic_key_rotation() with the arc of the segment's rotations (tilts) already made.
+Quat BasicCursor::rotation() const {
+  const std::vector<BoundaryKey>& keys = *keys_;
+  if (keys.size() < 2) return keys.front().rotation;
+  if (!heading_) return slerp_on(arc_, s_);
+  return heading_rotation_on(keys[segment_].heading, keys[segment_ + 1].heading, arc_, s_);
+}
+
+std::vector<BasicCursor> basic_cursors(const Decomposition& d) {
+  std::vector<BasicCursor> out;
+  out.reserve(static_cast<size_t>(d.joint_count));
+  for (int j = 0; j < d.joint_count; ++j) out.emplace_back(d, j);
+  return out;
+}
+
+Vec3 BasicCursor::translation() const {
+  const std::vector<BoundaryKey>& keys = *keys_;
+  if (keys.size() < 2) return keys.front().translation;
+  return basic_translation(keys[segment_].translation, keys[segment_ + 1].translation, s_);
+}
+
 Motion recompose(const Motion& source, const Decomposition& d, double style_gain) {
   Motion out;
   out.skeleton = source.skeleton;
@@ -270,21 +318,20 @@ Motion recompose(const Motion& source, const Decomposition& d, double style_gain
   out.resize(d.frame_count, !d.translation_style.empty());
   const int joints = d.joint_count;
   const bool exact = style_gain == 1.0;
-  for (int j = 0; j < joints; ++j) {
-    size_t k = 0;
-    for (int f = 0; f < d.frame_count; ++f) {
-      k = segment_of(d.keys[j], f, k);
+  std::vector<BasicCursor> cursors = basic_cursors(d);
+  for (int f = 0; f < d.frame_count; ++f)
+    for (int j = 0; j < joints; ++j) {
+      BasicCursor& c = cursors[j];
+      c.seek(f);
       const size_t i = static_cast<size_t>(f) * joints + j;
       const Quat style =
           exact ? d.style[i] : quat_slerp_shortest(Quat::Identity(), d.style[i], style_gain);
-      out.rotations[i] = (basic_rotation_in(d, j, k, f) * style).normalized();
-      const Vec3 basic = basic_translation_in(d, j, k, f);
+      out.rotations[i] = (c.rotation() * style).normalized();
       if (j == 0)
-        out.root_positions[f] = basic + style_gain * d.root_style[f];
+        out.root_positions[f] = c.translation() + style_gain * d.root_style[f];
       else if (!out.translations.empty())
-        out.translations[i] = basic + style_gain * d.translation_style[i];
+        out.translations[i] = c.translation() + style_gain * d.translation_style[i];
     }
-  }
   return out;
 }
 

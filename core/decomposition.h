@@ -150,6 +150,32 @@ Quat basic_rotation_at(const Decomposition& d, int joint, double t);
 // The basic translation (the root position for joint 0) of `joint` at frame t, likewise.
 Vec3 basic_translation_at(const Decomposition& d, int joint, double t);
 
+// The basic motion of one joint at non-decreasing frames: basic_rotation_at() and
+// basic_translation_at() bit for bit, with the part of the interpolation that depends only on
+// the segment (the slerp's arc: hemisphere, angle and its sine, slerp_arc()) worked out once per
+// segment instead of at every frame, and the segment found by searching on from the previous one.
+// Refers to `d`, which must outlive the cursor and keep its keys.
+class BasicCursor {
+ public:
+  BasicCursor(const Decomposition& d, int joint);
+  // Moves to frame t, which must not be less than the previous call's t.
+  void seek(double t);
+  Quat rotation() const;     // basic_rotation_at(d, joint, t) for the last seek(t)
+  Vec3 translation() const;  // basic_translation_at(d, joint, t) for the last seek(t)
+
+ private:
+  void enter(size_t segment);
+
+  const std::vector<BoundaryKey>* keys_;
+  bool heading_ = false;
+  size_t segment_ = 0;  // index of the segment's first key
+  double s_ = 0.0;      // segment parameter, clamped to [0, 1]
+  SlerpArc arc_;        // between the segment's rotations, or its tilts for a heading joint
+};
+
+// One cursor per joint of `d`, at frame 0.
+std::vector<BasicCursor> basic_cursors(const Decomposition& d);
+
 // The motion with `source`'s skeleton and frame time and d.frame_count frames: basic motion
 // combined with the style raised to `style_gain` (rotation basic * slerp(identity, style, gain),
 // translation basic + gain * style). Gain 1 reproduces the decomposed motion (every rotation to

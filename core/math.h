@@ -59,26 +59,76 @@ inline double quat_angle_between(const Quat& a, const Quat& b) {
   return 2.0 * std::atan2(r.vec().norm(), std::abs(r.w()));
 }
 
+// The running maximum of quat_angle_between() over pairs of rotations, bit for bit equal to
+// std::max over them, with the atan2 computed only for pairs that may beat the maximum so far. A
+// pair is skipped when |vec| * |w|max < |vec|max * |w| * (1 - 1e-9) for the relative rotation
+// (vec, w) and the maximum's (vec, w)max, while the maximum is at most a quarter turn and its
+// |vec| is a normal number (above 1e-200): its ratio |vec| / |w| is then below the maximum's by
+// a relative 1e-9 (less the products' rounding, ~1e-16), so its angle is smaller by more than a
+// relative 5e-10 (atan has slope >= 1/2 on [0, 1]), far beyond atan2's error of an ulp or two.
+// A pair equal to the maximum's (v, w) is skipped too (same inputs, same atan2). For measuring
+// reconstruction errors, where nearly every angle is rounding noise at or below the largest one.
+class LargestAngle {
+ public:
+  void add(const Quat& a, const Quat& b) {
+    const Quat r = a.conjugate() * b;  // as quat_angle_between(a, b)
+    const double v = r.vec().norm(), w = std::abs(r.w());
+    if (v == max_v_ && w == max_w_) return;
+    if (max_v_ > 1e-200 && max_v_ <= max_w_ && v * max_w_ < max_v_ * w * (1.0 - 1e-9)) return;
+    const double angle = 2.0 * std::atan2(v, w);
+    if (angle > angle_) {
+      angle_ = angle;
+      max_v_ = v;
+      max_w_ = w;
+    }
+  }
+  double value() const { return angle_; }
+
+ private:
+  double angle_ = 0.0;
+  double max_v_ = 0.0, max_w_ = 1.0;  // |vec| and |w| of the pair giving angle_
+};
+
 // Returns q or -q, whichever lies on the same hemisphere as `reference` (dot >= 0).
 inline Quat quat_same_hemisphere(const Quat& q, const Quat& reference) {
   return quat_dot(q, reference) < 0.0 ? Quat(-q.coeffs()) : q;
 }
 
+// The part of quat_slerp_shortest(a, b, t) that does not depend on t: `b` moved onto a's
+// hemisphere, the angle between them and its sine. Interpolating many t along one arc with
+// slerp_on() saves an acos and a sin per t and gives the same bits as quat_slerp_shortest().
+struct SlerpArc {
+  Quat a = Quat::Identity();
+  Quat b = Quat::Identity();
+  double theta = 0.0;      // acos of the clamped dot product
+  double sin_theta = 0.0;  // sin(theta); 0 on the normalised-lerp path (theta < 1e-6)
+};
+
+inline SlerpArc slerp_arc(const Quat& a, const Quat& b_in) {
+  SlerpArc arc;
+  arc.a = a;
+  arc.b = quat_same_hemisphere(b_in, a);
+  arc.theta = std::acos(std::min(1.0, quat_dot(a, arc.b)));
+  if (arc.theta >= 1e-6) arc.sin_theta = std::sin(arc.theta);
+  return arc;
+}
+
+// The point at t on `arc`; see quat_slerp_shortest().
+inline Quat slerp_on(const SlerpArc& arc, double t) {
+  if (arc.theta < 1e-6) {
+    Quat r(arc.a.coeffs() * (1.0 - t) + arc.b.coeffs() * t);
+    return r.normalized();
+  }
+  const double wa = std::sin((1.0 - t) * arc.theta) / arc.sin_theta;
+  const double wb = std::sin(t * arc.theta) / arc.sin_theta;
+  Quat r(arc.a.coeffs() * wa + arc.b.coeffs() * wb);
+  return r.normalized();
+}
+
 // Spherical interpolation along the shorter arc; t may lie outside [0, 1] (extrapolation).
 // Falls back to normalised lerp for tiny angles, where sin(theta) loses precision.
 inline Quat quat_slerp_shortest(const Quat& a, const Quat& b_in, double t) {
-  const Quat b = quat_same_hemisphere(b_in, a);
-  const double d = std::min(1.0, quat_dot(a, b));
-  const double theta = std::acos(d);
-  if (theta < 1e-6) {
-    Quat r(a.coeffs() * (1.0 - t) + b.coeffs() * t);
-    return r.normalized();
-  }
-  const double s = std::sin(theta);
-  const double wa = std::sin((1.0 - t) * theta) / s;
-  const double wb = std::sin(t * theta) / s;
-  Quat r(a.coeffs() * wa + b.coeffs() * wb);
-  return r.normalized();
+  return slerp_on(slerp_arc(a, b_in), t);
 }
 
 // Exponential/logarithm maps between unit quaternions and rotation vectors (axis * angle).

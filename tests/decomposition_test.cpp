@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "core/bvh.h"
 #include "core/demo.h"
@@ -354,6 +355,37 @@ TEST(Decomposition, BasicMotionEvaluatesArbitraryFrames) {
   // Constant outside the keys.
   EXPECT_LT(rotation_error(basic_rotation_at(*d, 1, 25.0), m.rotation(20, 1)), 1e-15);
   EXPECT_LT(rotation_error(basic_rotation_at(*d, 1, -3.0), m.rotation(0, 1)), 1e-15);
+}
+
+// True when both hold the same bytes.
+template <typename T>
+bool same_bits(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
+TEST(Decomposition, CursorsGiveTheBasicMotionAtBitForBit) {
+  // Per-part lists (joints on different boundaries), the heading joints' split, frames before,
+  // between and after the keys, and a joint with a single key.
+  const DemoPerformer& p = demo_pair()[1];
+  const Motion& m = p.motion;
+  const BodyMap map = find_body_map(m.skeleton);
+  Result<Decomposition> d =
+      decompose(m, map, part_boundaries(m.skeleton, map, p.truth.stop_frames));
+  ASSERT_TRUE(d.ok()) << d.error().what();
+  d->keys[m.joint_count() - 1].resize(1);
+  std::vector<BasicCursor> cursors = basic_cursors(*d);
+  ASSERT_EQ(cursors.size(), static_cast<size_t>(m.joint_count()));
+  int compared = 0;
+  for (double t = -2.0; t <= m.frame_count + 1.0; t += 0.5)
+    for (int j = 0; j < m.joint_count(); ++j) {
+      cursors[j].seek(t);
+      ASSERT_TRUE(same_bits(cursors[j].rotation(), basic_rotation_at(*d, j, t))) << j << " " << t;
+      ASSERT_TRUE(same_bits(cursors[j].translation(), basic_translation_at(*d, j, t)))
+          << j << " " << t;
+      ++compared;
+    }
+  EXPECT_GT(compared, 1000);
+  EXPECT_TRUE(std::count(d->heading_joint.begin(), d->heading_joint.end(), 1) > 0);
 }
 
 }  // namespace

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+#include <vector>
+
 namespace kosei {
 namespace {
 
@@ -44,6 +48,42 @@ TEST(Math, LogExpRoundTrip) {
   const Vec3 r(0.3, -1.2, 0.7);
   EXPECT_NEAR((quat_log(quat_exp(r)) - r).norm(), 0.0, 1e-12);
   EXPECT_NEAR(quat_log(Quat::Identity()).norm(), 0.0, 1e-15);
+}
+
+TEST(Math, LargestAngleIsTheMaximumOfTheAnglesBitForBit) {
+  // Mostly rounding noise (a rotation against itself turned a little and back), with repeats,
+  // then a real angle below a quarter turn (pair 2000) and one above (pair 3000).
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<std::pair<Quat, Quat>> pairs;
+  while (pairs.size() < 4000) {
+    const Quat a = Quat(u(rng), u(rng), u(rng), u(rng)).normalized();
+    const Quat turn = quat_exp(Vec3(u(rng), u(rng), u(rng)) * 1e-3);
+    pairs.push_back({a, ((a * turn).normalized() * turn.conjugate()).normalized()});
+    if (pairs.size() % 13 == 0) pairs.push_back(pairs.back());
+    if (pairs.size() == 2000) pairs.push_back({a, a * quat_axis_angle(Axis::X, 0.5)});
+    if (pairs.size() == 3000) pairs.push_back({a, a * quat_axis_angle(Axis::Y, 2.5)});
+  }
+  pairs.push_back({Quat::Identity(), Quat::Identity()});
+  for (size_t prefix : {size_t{1}, size_t{50}, size_t{2500}, pairs.size()}) {
+    LargestAngle largest;
+    double expected = 0.0;
+    for (size_t i = 0; i < prefix; ++i) {
+      largest.add(pairs[i].first, pairs[i].second);
+      expected = std::max(expected, quat_angle_between(pairs[i].first, pairs[i].second));
+    }
+    EXPECT_EQ(largest.value(), expected) << prefix;
+  }
+  // Rounding noise alone: the maximum of the small angles, not zero.
+  LargestAngle noise;
+  double expected = 0.0;
+  for (const auto& [a, b] : pairs)
+    if (quat_angle_between(a, b) < 1e-6) {
+      noise.add(a, b);
+      expected = std::max(expected, quat_angle_between(a, b));
+    }
+  EXPECT_EQ(noise.value(), expected);
+  EXPECT_GT(expected, 0.0);
 }
 
 }  // namespace

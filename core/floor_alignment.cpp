@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace kosei {
 namespace {
@@ -131,23 +132,24 @@ FloorPlacement start_placement(const Motion& motion, const BodyMap& map, double 
   return floor_placement(motion, map, 0, frames);
 }
 
-Motion align_on_floor(const Motion& motion, const FloorPlacement& from, const FloorPlacement& to) {
+Motion align_on_floor(Motion motion, const FloorPlacement& from, const FloorPlacement& to) {
   const Quat yaw = quat_axis_angle(Axis::Y, to.heading - from.heading);
   const Vec3 pivot = on_floor(from.position), target = on_floor(to.position);
-  Motion out = motion;
-  for (int f = 0; f < out.frame_count; ++f) {
+  for (int f = 0; f < motion.frame_count; ++f) {
     const Vec3 p = motion.root_positions[f];
-    out.root_positions[f] = target + yaw * (p - pivot);
-    out.root_positions[f].y() =
+    motion.root_positions[f] = target + yaw * (p - pivot);
+    motion.root_positions[f].y() =
         p.y();  // exact: the yaw keeps y up to rounding, this keeps it bit for bit
-    if (out.joint_count() > 0) out.rotation(f, 0) = (yaw * motion.rotation(f, 0)).normalized();
+    if (motion.joint_count() > 0)
+      motion.rotation(f, 0) = (yaw * motion.rotation(f, 0)).normalized();
   }
-  return out;
+  return motion;
 }
 
-Motion align_start_on(const Motion& motion, const BodyMap& map, const FloorPlacement& reference,
+Motion align_start_on(Motion motion, const BodyMap& map, const FloorPlacement& reference,
                       double window_s) {
-  return align_on_floor(motion, start_placement(motion, map, window_s), reference);
+  const FloorPlacement from = start_placement(motion, map, window_s);
+  return align_on_floor(std::move(motion), from, reference);
 }
 
 }  // namespace kosei

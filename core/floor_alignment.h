@@ -62,12 +62,14 @@ FloorPlacement start_placement(const Motion& motion, const BodyMap& map, double 
 // to.position. The root's rotation is premultiplied by the yaw and the root position transformed;
 // every vertical coordinate is unchanged, and every joint moves by the same rigid motion.
 // align_on_floor(align_on_floor(m, a, b), b, a) gives back m (to rounding). Note: a root without
-// rotation channels receives a rotation (export writes none for it).
-Motion align_on_floor(const Motion& motion, const FloorPlacement& from, const FloorPlacement& to);
+// rotation channels receives a rotation (export writes none for it). The motion is moved in its
+// own arrays (only the root's entries change): pass it with std::move when it is not needed any
+// more (no copy).
+Motion align_on_floor(Motion motion, const FloorPlacement& from, const FloorPlacement& to);
 
 // The default use: aligns the motion's start_placement(motion, map, window_s) onto `reference`
 // (normally the reference performer's start_placement()).
-Motion align_start_on(const Motion& motion, const BodyMap& map, const FloorPlacement& reference,
+Motion align_start_on(Motion motion, const BodyMap& map, const FloorPlacement& reference,
                       double window_s = 0.5);
 
 }  // namespace kosei

@@ -77,39 +77,38 @@ double leg_length(const Skeleton& s, const BodyMap& map) {
   return 0.5 * sum;
 }
 
-Result<Motion> normalise_link_lengths(const Motion& motion, const BodyMap& map,
-                                      const Skeleton& reference, const BodyMap& reference_map) {
-  const Skeleton& s = motion.skeleton;
+Result<Motion> normalise_link_lengths(Motion motion, const BodyMap& map, const Skeleton& reference,
+                                      const BodyMap& reference_map) {
+  Skeleton& s = motion.skeleton;
   Result<std::vector<int>> match = match_joints(s, reference);
   if (!match) return match.error();
   const double own_leg = leg_length(s, map), ref_leg = leg_length(reference, reference_map);
   if (!(own_leg > 0.0)) return Error{"", 0, "the motion's body map has no legs to measure"};
   if (!(ref_leg > 0.0)) return Error{"", 0, "the reference skeleton's body map has no legs"};
 
+  const int joints = s.joint_count();
   Rescale rescale;
   rescale.ratio = ref_leg / own_leg;
-  rescale.on_path.assign(s.joint_count(), 0);
+  rescale.on_path.assign(joints, 0);
   for (int j : root_to_waist(s, map)) rescale.on_path[j] = 1;
-  rescale.length.resize(s.joint_count());
-  rescale.factor.resize(s.joint_count());
-  for (int j = 0; j < s.joint_count(); ++j) {
+  rescale.length.resize(joints);
+  rescale.factor.resize(joints);
+  for (int j = 0; j < joints; ++j) {
     const double own = s.offsets[j].norm();
     rescale.length[j] = reference.offsets[(*match)[j]].norm();
     rescale.factor[j] = own > 0.0 ? rescale.length[j] / own : 1.0;
   }
 
-  Motion out = motion;
-  for (int j = 0; j < s.joint_count(); ++j) {
-    out.skeleton.offsets[j] = rescale.offset(j, s.offsets[j]);
+  for (int j = 0; j < joints; ++j) {
+    s.offsets[j] = rescale.offset(j, s.offsets[j]);
     const auto& ref_site = reference.end_sites[(*match)[j]];
-    if (s.end_sites[j] && ref_site)
-      out.skeleton.end_sites[j] = with_length(*s.end_sites[j], ref_site->norm());
+    if (s.end_sites[j] && ref_site) s.end_sites[j] = with_length(*s.end_sites[j], ref_site->norm());
   }
-  for (Vec3& p : out.root_positions) p *= rescale.ratio;
-  const int joints = s.joint_count();
-  for (size_t i = 0; i < out.translations.size(); ++i)
-    out.translations[i] = rescale.translation(static_cast<int>(i % joints), motion.translations[i]);
-  return out;
+  for (Vec3& p : motion.root_positions) p *= rescale.ratio;
+  for (size_t row = 0; row < motion.translations.size(); row += static_cast<size_t>(joints))
+    for (int j = 0; j < joints; ++j)
+      motion.translations[row + j] = rescale.translation(j, motion.translations[row + j]);
+  return motion;
 }
 
 }  // namespace kosei

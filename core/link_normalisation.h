@@ -37,10 +37,12 @@ double leg_length(const Skeleton& skeleton, const BodyMap& map);
 //   translations are scaled by ratio = leg_length(reference) / leg_length(own skeleton).
 // * Rotations, frame time, names, parents and channel layout are the motion's.
 // Normalising a motion to its own skeleton returns it unchanged, bit for bit.
+// The motion is rescaled in its own arrays (its rotations are not touched): pass it with
+// std::move when it is not needed any more (no copy).
 // Errors: a joint of the motion has no joint of that name in the reference ("joint 'X' of the
 // motion has no counterpart in the reference skeleton"), a matched joint has a different parent,
 // the joint counts differ, or either skeleton's map lacks a foot (zero leg length).
-Result<Motion> normalise_link_lengths(const Motion& motion, const BodyMap& map,
-                                      const Skeleton& reference, const BodyMap& reference_map);
+Result<Motion> normalise_link_lengths(Motion motion, const BodyMap& map, const Skeleton& reference,
+                                      const BodyMap& reference_map);
 
 }  // namespace kosei

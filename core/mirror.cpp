@@ -1,6 +1,9 @@
 #include "core/mirror.h"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 #include "core/joint_names.h"
 
@@ -91,32 +94,39 @@ Vec3 sagittal_normal(const Motion& motion, const BodyMap& map) {
   return snap_to_axis(left);
 }
 
-Motion mirror_motion(const Motion& motion, const BodyMap& map, const Vec3& normal) {
+Motion mirror_motion(Motion motion, const BodyMap& map, const Vec3& normal) {
   const Vec3 n = normal.norm() > 0.0 ? Vec3(normal.normalized()) : Vec3(Vec3::UnitX());
-  const Skeleton& src = motion.skeleton;
-  const std::vector<int> partner = partners(src, map);
+  Skeleton& s = motion.skeleton;
+  const std::vector<int> partner = partners(s, map);
   const int joints = motion.joint_count();
-  Motion out = motion;
+  const std::vector<Vec3> offsets = s.offsets;
+  const std::vector<std::optional<Vec3>> end_sites = s.end_sites;
   for (int j = 0; j < joints; ++j) {
     const int p = partner[j];
-    out.skeleton.offsets[j] = reflect(src.offsets[p], n);
-    out.skeleton.end_sites[j].reset();
-    if (src.end_sites[p]) out.skeleton.end_sites[j] = reflect(*src.end_sites[p], n);
+    s.offsets[j] = reflect(offsets[p], n);
+    s.end_sites[j].reset();
+    if (end_sites[p]) s.end_sites[j] = reflect(*end_sites[p], n);
   }
+  // Joint j takes its partner's data, so each frame's row goes through a copy.
+  std::vector<Quat> rotations(static_cast<size_t>(joints));
+  std::vector<Vec3> translations(motion.translations.empty() ? 0 : static_cast<size_t>(joints));
   for (int f = 0; f < motion.frame_count; ++f) {
-    out.root_positions[f] = reflect(motion.root_positions[f], n);
-    const size_t row = static_cast<size_t>(f) * joints;
-    for (int j = 0; j < joints; ++j) {
-      out.rotations[row + j] = reflect(motion.rotations[row + partner[j]], n);
-      if (!motion.translations.empty())
-        out.translations[row + j] = reflect(motion.translations[row + partner[j]], n);
-    }
+    motion.root_positions[f] = reflect(motion.root_positions[f], n);
+    const auto row = static_cast<std::ptrdiff_t>(f) * joints;
+    const auto rotation_row = motion.rotations.begin() + row;
+    for (int j = 0; j < joints; ++j) rotations[j] = reflect(rotation_row[partner[j]], n);
+    std::copy(rotations.begin(), rotations.end(), rotation_row);
+    if (translations.empty()) continue;
+    const auto translation_row = motion.translations.begin() + row;
+    for (int j = 0; j < joints; ++j) translations[j] = reflect(translation_row[partner[j]], n);
+    std::copy(translations.begin(), translations.end(), translation_row);
   }
-  return out;
+  return motion;
 }
 
-Motion mirror_motion(const Motion& motion, const BodyMap& map) {
-  return mirror_motion(motion, map, sagittal_normal(motion, map));
+Motion mirror_motion(Motion motion, const BodyMap& map) {
+  const Vec3 normal = sagittal_normal(motion, map);
+  return mirror_motion(std::move(motion), map, normal);
 }
 
 }  // namespace kosei

@@ -16,9 +16,10 @@ Vec3 sagittal_normal(const Motion& motion, const BodyMap& map);
 // Returns the mirror image of `motion`: joint j receives the reflected data of
 // map.mirror_partner[j] (offsets, End Sites, rotations, translations) and the root trajectory is
 // reflected across the plane through the origin with normal `normal`. The skeleton's names and
-// channel layout are kept. Mirroring twice gives back the input (to rounding).
-Motion mirror_motion(const Motion& motion, const BodyMap& map, const Vec3& normal);
+// channel layout are kept. Mirroring twice gives back the input (to rounding). The motion is
+// mirrored in its own arrays: pass it with std::move when it is not needed any more (no copy).
+Motion mirror_motion(Motion motion, const BodyMap& map, const Vec3& normal);
 // Convenience: mirror across sagittal_normal(motion, map).
-Motion mirror_motion(const Motion& motion, const BodyMap& map);
+Motion mirror_motion(Motion motion, const BodyMap& map);
 
 }  // namespace kosei

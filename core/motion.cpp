@@ -30,8 +30,13 @@ std::string validate_motion(const Motion& m) {
     return "translation count does not match frames x joints";
   for (const Vec3& p : m.root_positions)
     if (!p.allFinite()) return "non-finite root position";
-  for (const Quat& q : m.rotations)
-    if (!q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-6) return "non-unit rotation";
+  for (const Quat& q : m.rotations) {
+    // The common case without the square root: |q|^2 within 1.9e-6 of 1 puts |q| within
+    // 0.95e-6 of 1 (and every coefficient is finite), so the full test below would pass too.
+    const double n2 = q.coeffs().squaredNorm();
+    if (std::abs(n2 - 1.0) <= 1.9e-6) continue;
+    if (!q.coeffs().allFinite() || std::abs(std::sqrt(n2) - 1.0) > 1e-6) return "non-unit rotation";
+  }
   for (const Vec3& t : m.translations)
     if (!t.allFinite()) return "non-finite joint translation";
   return {};

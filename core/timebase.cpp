@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
+#include <vector>
 
 namespace kosei {
 namespace {
@@ -32,6 +34,44 @@ Vec3 lerp(const Vec3& a, const Vec3& b, double w) {
   return a + (b - a) * w;
 }
 
+// Per joint, the slerp arcs from input frame `from` to the next: remade only when a sample falls
+// between other frames, so the outputs of an upsampling that share an input interval share the
+// arcs' acos and sin (slerp_on() of an arc is quat_slerp_shortest(), bit for bit).
+struct ArcCache {
+  std::vector<SlerpArc> arcs;
+  int from = -1;
+};
+
+// The rotations of every joint at `b` into `pose` (joint_count entries).
+void sample_rotations(const Motion& m, const Bracket& b, std::span<Quat> pose, ArcCache& cache) {
+  const auto p0 = m.pose(b.f0);
+  if (b.w == 0.0) {
+    std::copy(p0.begin(), p0.end(), pose.begin());
+    return;
+  }
+  const auto p1 = m.pose(b.f1);
+  if (cache.from != b.f0) {
+    cache.arcs.resize(p0.size());
+    for (size_t j = 0; j < p0.size(); ++j) cache.arcs[j] = slerp_arc(p0[j], p1[j]);
+    cache.from = b.f0;
+  }
+  for (size_t j = 0; j < p0.size(); ++j) pose[j] = slerp_on(cache.arcs[j], b.w);
+}
+
+// The root position at `b`, and the animated joint translations into `translations`
+// (joint_count entries) when the motion has them.
+void sample_translations(const Motion& m, const Bracket& b, Vec3& root,
+                         std::span<Vec3> translations) {
+  root = b.w == 0.0 ? m.root_positions[b.f0]
+                    : lerp(m.root_positions[b.f0], m.root_positions[b.f1], b.w);
+  if (m.translations.empty()) return;
+  const size_t joints = translations.size();
+  const size_t row0 = static_cast<size_t>(b.f0) * joints;
+  const size_t row1 = static_cast<size_t>(b.f1) * joints;
+  for (size_t j = 0; j < joints; ++j)
+    translations[j] = lerp(m.translations[row0 + j], m.translations[row1 + j], b.w);
+}
+
 }  // namespace
 
 double normalise_frame_time(double frame_time) {
@@ -53,18 +93,14 @@ void sample_pose(const Motion& m, double t, std::vector<Quat>& pose, Vec3& root,
     return;
   }
   const Bracket b = bracket(m, std::isfinite(t) ? t : 0.0);
-  const auto p0 = m.pose(b.f0);
-  const auto p1 = m.pose(b.f1);
-  for (int j = 0; j < joints; ++j)
-    pose[j] = b.w == 0.0 ? p0[j] : quat_slerp_shortest(p0[j], p1[j], b.w);
-  root = b.w == 0.0 ? m.root_positions[b.f0]
-                    : lerp(m.root_positions[b.f0], m.root_positions[b.f1], b.w);
-  if (translations == nullptr || m.translations.empty()) return;
+  ArcCache arcs;
+  sample_rotations(m, b, pose, arcs);
+  if (translations == nullptr || m.translations.empty()) {
+    sample_translations(m, b, root, {});
+    return;
+  }
   translations->resize(joints);
-  const size_t row0 = static_cast<size_t>(b.f0) * joints;
-  const size_t row1 = static_cast<size_t>(b.f1) * joints;
-  for (int j = 0; j < joints; ++j)
-    (*translations)[j] = lerp(m.translations[row0 + j], m.translations[row1 + j], b.w);
+  sample_translations(m, b, root, *translations);
 }
 
 Motion resample(const Motion& motion, double fps) {
@@ -78,15 +114,16 @@ Motion resample(const Motion& motion, double fps) {
   out.skeleton = motion.skeleton;
   out.frame_time = dt;
   out.resize(count, !motion.translations.empty());
-  std::vector<Quat> pose;
-  std::vector<Vec3> translations;
-  const int joints = motion.joint_count();
+  const auto joints = static_cast<size_t>(motion.joint_count());
+  ArcCache arcs;
   for (int f = 0; f < count; ++f) {
-    sample_pose(motion, f * dt, pose, out.root_positions[f], &translations);
-    std::copy(pose.begin(), pose.end(), out.pose(f).begin());
-    if (!translations.empty())
-      std::copy(translations.begin(), translations.end(),
-                out.translations.begin() + static_cast<std::ptrdiff_t>(f) * joints);
+    const Bracket b = bracket(motion, f * dt);  // as sample_pose(motion, f * dt, ...)
+    sample_rotations(motion, b, out.pose(f), arcs);
+    const std::span<Vec3> translations =
+        out.translations.empty()
+            ? std::span<Vec3>()
+            : std::span<Vec3>(out.translations.data() + static_cast<size_t>(f) * joints, joints);
+    sample_translations(motion, b, out.root_positions[f], translations);
   }
   return out;
 }

@@ -87,9 +87,11 @@ std::vector<double> body_headings(const Motion& motion, const BodyMap& map) {
   const std::array<int, 2> hips = hip_joints(motion.skeleton, map);
   if (hips[0] < 0) return out;
   std::vector<std::optional<double>> raw(frames);
+  // Only the hips and their ancestors: the other joints' transforms are not needed.
+  const std::vector<int> chain = with_ancestors(motion.skeleton, hips);
   std::vector<Transform> xf;
   for (int f = 0; f < frames; ++f) {
-    world_transforms(motion, f, xf);
+    world_transforms_of(motion, f, chain, xf);
     raw[f] = heading_from_hips(xf[hips[0]].translation, xf[hips[1]].translation);
   }
   const auto first =
@@ -112,9 +114,11 @@ FloorPlacement floor_placement(const Motion& motion, const BodyMap& map, int fir
   const int waist = std::max(0, map.joint(BodyPart::Waist));
   std::vector<Vec3> feet;
   double s = 0.0, c = 0.0;
+  const std::array<int, 3> used = {waist, std::max(0, hips[0]), std::max(0, hips[1])};
+  const std::vector<int> chain = with_ancestors(motion.skeleton, used);
   std::vector<Transform> xf;
   for (int f = begin; f < end; ++f) {
-    world_transforms(motion, f, xf);
+    world_transforms_of(motion, f, chain, xf);
     feet.push_back(on_floor(xf[waist].translation));
     if (hips[0] < 0) continue;
     if (const auto h = heading_from_hips(xf[hips[0]].translation, xf[hips[1]].translation)) {

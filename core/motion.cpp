@@ -42,21 +42,45 @@ std::string validate_motion(const Motion& m) {
   return {};
 }
 
+namespace {
+
+// Joint j's world transform from its parent's (already in out) and its local rotation `local`.
+void chain_step(const Motion& m, int frame, int j, const Quat& local, std::vector<Transform>& out) {
+  const Vec3 offset = m.local_translation(frame, j);
+  const int p = m.skeleton.parents[j];
+  if (p < 0) {
+    out[j].rotation = local;
+    out[j].translation = offset;
+  } else {
+    out[j].rotation = out[p].rotation * local;
+    out[j].translation = out[p].translation + out[p].rotation * offset;
+  }
+}
+
+}  // namespace
+
 void world_transforms(const Motion& m, int frame, std::vector<Transform>& out) {
   const int j_count = m.joint_count();
   out.resize(j_count);
   const auto pose = m.pose(frame);
-  for (int j = 0; j < j_count; ++j) {
-    const Vec3 local = m.local_translation(frame, j);
-    const int p = m.skeleton.parents[j];
-    if (p < 0) {
-      out[j].rotation = pose[j];
-      out[j].translation = local;
-    } else {
-      out[j].rotation = out[p].rotation * pose[j];
-      out[j].translation = out[p].translation + out[p].rotation * local;
-    }
-  }
+  for (int j = 0; j < j_count; ++j) chain_step(m, frame, j, pose[j], out);
+}
+
+std::vector<int> with_ancestors(const Skeleton& s, std::span<const int> joints) {
+  std::vector<char> needed(static_cast<size_t>(s.joint_count()), 0);
+  for (int j : joints)
+    for (int k = j; k >= 0 && !needed[k]; k = s.parents[k]) needed[k] = 1;
+  std::vector<int> out;
+  for (int j = 0; j < s.joint_count(); ++j)
+    if (needed[j]) out.push_back(j);
+  return out;
+}
+
+void world_transforms_of(const Motion& m, int frame, std::span<const int> joints,
+                         std::vector<Transform>& out) {
+  if (out.size() < static_cast<size_t>(m.joint_count())) out.resize(m.joint_count());
+  const auto pose = m.pose(frame);
+  for (int j : joints) chain_step(m, frame, j, pose[j], out);
 }
 
 std::vector<Vec3> world_positions(const Motion& m, int frame) {

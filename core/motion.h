@@ -68,6 +68,17 @@ struct Transform {
 
 // Forward kinematics of one frame: world transforms of every joint (out.size() == joint_count).
 void world_transforms(const Motion& motion, int frame, std::vector<Transform>& out);
+
+// `joints` (valid indices, any order, repeats allowed) and all their ancestors, in increasing
+// order: a parent comes before its children, as world_transforms_of() needs.
+std::vector<int> with_ancestors(const Skeleton& skeleton, std::span<const int> joints);
+
+// Forward kinematics of some joints of one frame: out[j] for every j of `joints` (a list from
+// with_ancestors()) is world_transforms()'s, bit for bit (the same products, root first); the
+// other entries of `out` are left as they are. Resizes `out` to joint_count if it is smaller.
+// For a few joints (the hips, the waist) of a large skeleton this is far cheaper.
+void world_transforms_of(const Motion& motion, int frame, std::span<const int> joints,
+                         std::vector<Transform>& out);
 // World positions of every joint at `frame`.
 std::vector<Vec3> world_positions(const Motion& motion, int frame);
 // World positions of every joint's End Site at `frame` (NaN-free; joints without one get their

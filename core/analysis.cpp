@@ -130,8 +130,9 @@ Result<PerformerAnalysis> load_performer(NamedMotion& input, bool mirror, double
   if (!map.complete())
     return performer_error(input,
                            "cannot find the waist, both hands and both feet in the skeleton");
-  Motion m = mirror ? mirror_motion(input.motion, map) : std::move(input.motion);
-  input.motion = Motion{};  // the input is not needed any more: free it early (long performances)
+  // The input is not needed any more: mirrored in its own arrays, or moved.
+  Motion m = mirror ? mirror_motion(std::move(input.motion), map) : std::move(input.motion);
+  input.motion = Motion{};
   if (std::abs(m.fps() - fps) > 1e-9 * fps) m = resample(m, fps);
   p.motion = std::move(m);
   p.map = std::move(map);
@@ -174,7 +175,7 @@ Result<std::vector<PerformerAnalysis>> prepare(std::vector<NamedMotion>& inputs,
       p.motion = std::move(r.value());
       p.map = reference_map;
     }
-    auto n = normalise_link_lengths(p.motion, p.map, reference, reference_map);
+    auto n = normalise_link_lengths(std::move(p.motion), p.map, reference, reference_map);
     if (!n) return Error{p.name, 0, n.error().what()};
     p.motion = std::move(n.value());
     return Ok{};
@@ -185,7 +186,8 @@ Result<std::vector<PerformerAnalysis>> prepare(std::vector<NamedMotion>& inputs,
   const FloorPlacement target =
       start_placement(out[o.reference].motion, out[o.reference].map, o.placement_window_s);
   for_each_index(count, threads, [&](int k) -> Status {
-    out[k].motion = align_start_on(out[k].motion, out[k].map, target, o.placement_window_s);
+    out[k].motion =
+        align_start_on(std::move(out[k].motion), out[k].map, target, o.placement_window_s);
     return Ok{};
   });
   return out;

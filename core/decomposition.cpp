@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
+#include "core/huge_pages.h"
 #include "core/link_normalisation.h"
 
 namespace kosei {
@@ -229,7 +231,8 @@ Result<Decomposition> decompose(const Motion& motion, const BodyMap& map,
   d.joint_count = joints;
   d.heading_joint = heading_joints(motion.skeleton, map);
   d.keys.resize(joints);
-  d.style.resize(static_cast<size_t>(frames) * joints);
+  d.style.resize(static_cast<size_t>(frames) * joints);  // not written yet (Quat() is empty)
+  advise_huge_pages(std::as_writable_bytes(std::span<Quat>(d.style)));
   d.root_style.resize(frames);
   if (!motion.translations.empty())
     d.translation_style.assign(static_cast<size_t>(frames) * joints, Vec3::Zero());

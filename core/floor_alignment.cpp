@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace kosei {
 namespace {
@@ -86,9 +87,11 @@ std::vector<double> body_headings(const Motion& motion, const BodyMap& map) {
   const std::array<int, 2> hips = hip_joints(motion.skeleton, map);
   if (hips[0] < 0) return out;
   std::vector<std::optional<double>> raw(frames);
+  // Only the hips and their ancestors: the other joints' transforms are not needed.
+  const std::vector<int> chain = with_ancestors(motion.skeleton, hips);
   std::vector<Transform> xf;
   for (int f = 0; f < frames; ++f) {
-    world_transforms(motion, f, xf);
+    world_transforms_of(motion, f, chain, xf);
     raw[f] = heading_from_hips(xf[hips[0]].translation, xf[hips[1]].translation);
   }
   const auto first =
@@ -111,9 +114,11 @@ FloorPlacement floor_placement(const Motion& motion, const BodyMap& map, int fir
   const int waist = std::max(0, map.joint(BodyPart::Waist));
   std::vector<Vec3> feet;
   double s = 0.0, c = 0.0;
+  const std::array<int, 3> used = {waist, std::max(0, hips[0]), std::max(0, hips[1])};
+  const std::vector<int> chain = with_ancestors(motion.skeleton, used);
   std::vector<Transform> xf;
   for (int f = begin; f < end; ++f) {
-    world_transforms(motion, f, xf);
+    world_transforms_of(motion, f, chain, xf);
     feet.push_back(on_floor(xf[waist].translation));
     if (hips[0] < 0) continue;
     if (const auto h = heading_from_hips(xf[hips[0]].translation, xf[hips[1]].translation)) {
@@ -131,23 +136,24 @@ FloorPlacement start_placement(const Motion& motion, const BodyMap& map, double 
   return floor_placement(motion, map, 0, frames);
 }
 
-Motion align_on_floor(const Motion& motion, const FloorPlacement& from, const FloorPlacement& to) {
+Motion align_on_floor(Motion motion, const FloorPlacement& from, const FloorPlacement& to) {
   const Quat yaw = quat_axis_angle(Axis::Y, to.heading - from.heading);
   const Vec3 pivot = on_floor(from.position), target = on_floor(to.position);
-  Motion out = motion;
-  for (int f = 0; f < out.frame_count; ++f) {
+  for (int f = 0; f < motion.frame_count; ++f) {
     const Vec3 p = motion.root_positions[f];
-    out.root_positions[f] = target + yaw * (p - pivot);
-    out.root_positions[f].y() =
+    motion.root_positions[f] = target + yaw * (p - pivot);
+    motion.root_positions[f].y() =
         p.y();  // exact: the yaw keeps y up to rounding, this keeps it bit for bit
-    if (out.joint_count() > 0) out.rotation(f, 0) = (yaw * motion.rotation(f, 0)).normalized();
+    if (motion.joint_count() > 0)
+      motion.rotation(f, 0) = (yaw * motion.rotation(f, 0)).normalized();
   }
-  return out;
+  return motion;
 }
 
-Motion align_start_on(const Motion& motion, const BodyMap& map, const FloorPlacement& reference,
+Motion align_start_on(Motion motion, const BodyMap& map, const FloorPlacement& reference,
                       double window_s) {
-  return align_on_floor(motion, start_placement(motion, map, window_s), reference);
+  const FloorPlacement from = start_placement(motion, map, window_s);
+  return align_on_floor(std::move(motion), from, reference);
 }
 
 }  // namespace kosei

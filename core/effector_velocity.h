@@ -32,19 +32,83 @@ struct VelocityOptions {
   double smoothing_s = 1.0 / 60.0;  // Gaussian sigma in seconds, >= 0 (0: no smoothing)
   double percentile = 95.0;         // of the summed speed, in percent, in (0, 100]
   double outlier_factor = 4.0;      // clamp above this many times the scale, >= 1
-  // Capture glitches: a frame-to-frame step of an effector larger than glitch_factor times the
-  // 95th percentile of its steps (and than 2% of the distance to the waist... see
-  // repair_glitches()) marks the frames around it as glitched; 0 disables the repair.
+  // Capture glitches: K of find_glitches(), with the scale glitch_scale() of the body-frame
+  // tracks of the map's hands and feet; every effector's track is repaired (repair_glitches())
+  // before it is differentiated. Finite, >= 0; 0 disables the repair.
   double glitch_factor = 6.0;
 };
 
-// Repairs capture glitches in a body-frame track in place: every step |p(f) - p(f-1)| above
-// `factor` times the 95th percentile of all steps marks frames f-1 and f as glitched (a run of
-// large steps, such as the salsa files' start-up frames, marks the whole run); glitched positions
-// are replaced by linear interpolation between the nearest good frames (held constant before the
-// first and after the last good frame). Returns the number of repaired frames. A track with fewer
-// than 3 positions, factor <= 0, or no motion at all is left unchanged.
-int repair_glitches(std::vector<Vec3>& track, double factor);
+// Frames first..last of a motion, both included.
+struct FrameInterval {
+  int first = 0;
+  int last = 0;
+  bool operator==(const FrameInterval&) const = default;
+};
+
+// Capture glitches (NOTES "Start-up transients" and "Glitches"; issue 12 item 6).
+//
+// A glitch is a velocity discontinuity: the track leaves its trajectory within a frame (and comes
+// back, or the frame it is measured in snaps). With steps d(f) = p(f) - p(f-1), the track taken
+// at rest before its first and after its last frame (a start-up transient is a jump from rest),
+// the jump at frame f is |d(f+1) - d(f)|. With S the scale (glitch_scale()) and K the factor, a
+// maximal run of consecutive steps longer than K S / 2 is a glitch when, over the frames it joins
+// (from the one before its first step to the one after its last),
+//   (1) the largest jump exceeds K S, and
+//   (2) the largest jump is at least 3/4 of the run's longest step.
+// Reasons and measurements (K = 6, S the 75th percentile of the four limbs' steps):
+// - The whole body's typical movement, not the track's own: a limb still 95% of the time has its
+//   own percentiles at its jitter. The earlier criterion (a step above 6 times the track's own
+//   95th percentile step) flattened a Bandai wave stroke of a left arm frozen outside it (its
+//   longest step 8.4 times the frozen hand's 95th percentile); S is the other limbs' movement.
+//   Pooled, S hardly moves with the glitches: 1.17 cm per frame on the salsa lead, 1.16 after the
+//   repair of 3% of its frames.
+// - A jump, not a large step: a fast real movement has large steps, but its velocity changes
+//   little from one frame to the next. Real movement jumps by at most 1.2 S on the Bandai walks
+//   (30 fps), 0.8 S on the waves, 0.6 S on the demo pair, 3.5 S at the salsa follower's 99.9th
+//   percentile; the salsa lead's glitch runs jump by 10-54 S, the start-up transients of both
+//   salsa files (hands up to 19 cm per frame in frames 1-3) by 10-16 S from rest. Smaller spikes
+//   of the lead (its feet at frames 190-291, single steps between its glitches at 352-373) jump
+//   by 2-6 S and are left alone.
+// - Steps longer than K S / 2 around the jump: every jump above K S has one next to it (a jump
+//   is at most the sum of its two steps), and the run spreads the repair over the fast steps of
+//   the same glitch: the salsa lead's left hand jumps 14 cm at frame 317 among 3.6-4.9 cm steps
+//   of the root's glitch (the root turns by 14-20 degrees per frame at 314-316, 57 at 317).
+// - (2) protects real movement where S is small (a nearly still body, a low frame rate): a
+//   minimum-jerk movement lasting N frames jumps by at most 3.1 / N of its peak step, under 3/4
+//   from 5 frames on; a glitch reaches its step within one frame (the salsa lead's glitch runs:
+//   0.98-1.65; the demo's fast runs: at most 0.14; a Bandai wave stroke on the hand's own scale,
+//   where its jump reaches 1.0 K S: 0.43).
+// - Tempo: a copy slowed k times (time_warp.h) has its steps and jumps divided by k, and S with
+//   them, so (1) and (2) select the same stretches in time (the salsa lead slowed 2 and 3 times:
+//   0-4, 304-320 and 351-366 again); a window in frames or a limit in units per second would not.
+// - The body-frame tracks, not the heading: the body frame turns with the hips' heading
+//   (floor_alignment.h), which jumps by -24, -15, -35 degrees at the salsa lead's frames 315-317,
+//   but there the whole root rotation glitches and moves every joint relative to the waist: with
+//   the heading interpolated over 299-318 the left hand still steps 15.1 cm at frame 317 (14.3
+//   with it), the left foot 30.2 (31.5). The tracks carry both, and one criterion repairs them.
+// The glitches of `track` for scale `scale` and factor `factor`: the frames each glitch run
+// joins, as intervals (both ends included, sorted, disjoint). Empty for fewer than 3 positions,
+// factor <= 0 or scale <= 0.
+std::vector<FrameInterval> find_glitches(std::span<const Vec3> track, double scale, double factor);
+
+// Repairs the glitches of find_glitches(track, scale, factor) in place and returns them. The
+// steps of an interior run are replaced by the linear interpolation between the steps just
+// before and just after it (the velocity across the glitch continues the trajectory's); a run
+// touching the first or last frame is held at the nearest frame outside it. The positions before
+// the first repaired run are unchanged, later ones move by the displacement the repair removed
+// (constant between runs: only the track's velocities are meaningful after a glitch that does
+// not come back). A track that is one run from end to end is left unchanged (nothing good to
+// repair from), and so is a track without glitches (bit for bit).
+std::vector<FrameInterval> repair_glitches(std::vector<Vec3>& track, double scale, double factor);
+
+// The scale of find_glitches(): the 75th percentile of the lengths of all steps p(f) - p(f-1) of
+// all `tracks` pooled, 0 when there are none. The 75th percentile of the pooled steps: on the
+// Bandai waves the feet are still and the hands move, and it is the hands' typical step (2.1-2.9
+// cm per frame at 30 fps).
+double glitch_scale(std::span<const std::vector<Vec3>> tracks);
+
+// The number of frames in `intervals` (disjoint).
+int interval_frame_count(std::span<const FrameInterval> intervals);
 
 // The `p`-th percentile (0 <= p <= 100) of `values` with linear interpolation between the closest
 // ranks (rank p/100 * (n-1) of the sorted values). 0 for no values.
@@ -95,8 +159,11 @@ struct EffectorVelocities {
   // The normalisation scale: the percentile of the raw summed speed, units per second
   // (1 when the raw speed is zero everywhere, which leaves zero features).
   double scale = 1.0;
-  int clamped_frames = 0;   // frames whose summed speed was clamped
-  int repaired_frames = 0;  // glitched frames repaired (summed over effectors)
+  int clamped_frames = 0;  // frames whose summed speed was clamped
+  // Glitches repaired (repair_glitches() of every effector's track, scale glitch_scale() of the
+  // map's limbs): the union over effectors, sorted and disjoint, and its number of frames.
+  std::vector<FrameInterval> repaired;
+  int repaired_frames = 0;
 };
 
 // The velocities of `effectors` (e.g. {LeftHand, RightHand, LeftFoot, RightFoot}) and their

@@ -225,8 +225,11 @@ TEST(EffectorVelocity, StartupJumpBarelyMovesTheNormalisation) {
     EXPECT_GT(jump, 0.15) << f;
     EXPECT_LT(jump, 0.25) << f;
   }
-  const EffectorVelocities clean = effector_velocities(m, map, kFour);
-  const EffectorVelocities glitched = effector_velocities(jumpy, map, kFour);
+  // The normalisation on its own: without the glitch repair, which removes the jump (below).
+  VelocityOptions no_repair;
+  no_repair.glitch_factor = 0.0;
+  const EffectorVelocities clean = effector_velocities(m, map, kFour, no_repair);
+  const EffectorVelocities glitched = effector_velocities(jumpy, map, kFour, no_repair);
   EXPECT_NEAR(glitched.scale / clean.scale, 1.0, 0.03);
   // The maximum would have been moved by the jump.
   const auto max_of = [](const EffectorVelocities& v) {
@@ -240,6 +243,11 @@ TEST(EffectorVelocity, StartupJumpBarelyMovesTheNormalisation) {
     return best;
   };
   EXPECT_GT(max_of(glitched) / max_of(clean), 1.25);
+  // The repair finds the jump (the left hand's frames 0-4, a jump from rest of 29 times the
+  // body's typical step) and nothing else: the maximum is the clean one's again.
+  const EffectorVelocities repaired = effector_velocities(jumpy, map, kFour);
+  EXPECT_EQ(repaired.repaired, (std::vector<FrameInterval>{{0, 4}}));
+  EXPECT_NEAR(max_of(repaired) / max_of(clean), 1.0, 0.01);
 }
 
 TEST(EffectorVelocity, OutliersAreClampedKeepingTheirDirection) {
@@ -248,7 +256,12 @@ TEST(EffectorVelocity, OutliersAreClampedKeepingTheirDirection) {
   for (int f = 200; f < 203; ++f)  // a 2 m glitch lasting three frames
     rig.motion.translations[static_cast<size_t>(f) * joints + hand] += Vec3(2.0, 0.0, 0.0);
   const BodyPart left[] = {BodyPart::LeftHand};
-  const VelocityOptions options;
+  // The repair removes this glitch: the jumps away (frames 199-200) and back (202-203); frame
+  // 201 keeps its captured velocity. The clamp is for what the repair leaves.
+  EXPECT_EQ(effector_velocities(rig.motion, rig.map, left).repaired,
+            (std::vector<FrameInterval>{{199, 200}, {202, 203}}));
+  VelocityOptions options;
+  options.glitch_factor = 0.0;
   const EffectorVelocities v = effector_velocities(rig.motion, rig.map, left, options);
   EXPECT_GT(v.clamped_frames, 0);
   EXPECT_LT(v.clamped_frames, 20);
@@ -265,24 +278,34 @@ TEST(EffectorVelocity, OutliersAreClampedKeepingTheirDirection) {
 }
 
 TEST(EffectorVelocity, RepairGlitchesInterpolatesSpikesAndHoldsStartupRuns) {
-  // Glitches are rare in real capture (well under 5% of the frames, so the 95th percentile of
-  // the steps is a normal step).
   std::vector<Vec3> track;
   for (int f = 0; f < 1000; ++f) track.emplace_back(0.01 * f, 0.5 * std::sin(0.05 * f), 0.0);
   const std::vector<Vec3> clean = track;
+  const double scale = glitch_scale(std::vector<std::vector<Vec3>>{clean});
   track[40].y() += 0.3;                                 // an isolated spike
-  for (int f = 0; f < 4; ++f) track[f].x() += 0.2 * f;  // start-up jumps
-  EXPECT_GT(repair_glitches(track, 6.0), 0);
-  // The spike is gone: the repaired sample lies on the line through its good neighbours.
-  EXPECT_NEAR((track[40] - clean[40]).norm(), 0.0, 5e-3);
-  // The start-up run is held at the first good frame.
-  for (int f = 0; f < 3; ++f) EXPECT_NEAR((track[f] - track[4]).norm(), 0.0, 0.05) << f;
-  // Untouched elsewhere.
-  for (int f = 45; f < 1000; ++f) EXPECT_EQ(track[f], clean[f]);
-  // A clean track is left alone.
+  for (int f = 0; f < 4; ++f) track[f].x() += 0.2 * f;  // start-up jumps, back at frame 4
+  const std::vector<FrameInterval> repaired = repair_glitches(track, scale, 6.0);
+  ASSERT_EQ(repaired, (std::vector<FrameInterval>{{0, 4}, {39, 41}}));
+  EXPECT_EQ(interval_frame_count(repaired), 8);
+  // The start-up run is held at its last frame; the spike's steps continue the trajectory's.
+  for (int f = 0; f < 4; ++f) EXPECT_EQ(track[f], clean[4]) << f;
+  for (int f = 40; f <= 41; ++f)
+    EXPECT_NEAR(((track[f] - track[f - 1]) - (clean[f] - clean[f - 1])).norm(), 0.0, 1e-4) << f;
+  // Elsewhere every step is the captured one (later positions moved by what the repair removed).
+  for (int f = 5; f < 1000; ++f) {
+    if (f >= 39 && f <= 41) continue;
+    ASSERT_NEAR(((track[f] - track[f - 1]) - (clean[f] - clean[f - 1])).norm(), 0.0, 1e-12) << f;
+  }
+  EXPECT_LT((track[999] - clean[999]).norm(), 1e-4);  // the spike came back: nothing removed
+  // A clean track is left alone, bit for bit.
   std::vector<Vec3> again = clean;
-  EXPECT_EQ(repair_glitches(again, 6.0), 0);
+  EXPECT_TRUE(repair_glitches(again, scale, 6.0).empty());
   EXPECT_EQ(again, clean);
+  // Factor 0 or no scale: no repair.
+  std::vector<Vec3> off = track;
+  off[500].y() += 0.3;
+  EXPECT_TRUE(find_glitches(off, scale, 0.0).empty());
+  EXPECT_TRUE(find_glitches(off, 0.0, 6.0).empty());
 }
 
 TEST(EffectorVelocity, SalsaStartupTransientsAreRepairedNotNormalisedBy) {

@@ -192,6 +192,20 @@ Result<std::vector<PerformerAnalysis>> prepare(std::vector<NamedMotion>& inputs,
   return out;
 }
 
+// The warning for performer p's repaired capture glitches: "NAME: repaired N capture-glitch
+// frames (frames 0-4, 304-320)", listing at most six intervals.
+std::string repair_warning(const PerformerAnalysis& p) {
+  const std::vector<FrameInterval>& r = p.velocities.repaired;
+  std::string list;
+  for (size_t i = 0; i < std::min<size_t>(r.size(), 6); ++i)
+    list += (i > 0 ? ", " : "") + std::to_string(r[i].first) +
+            (r[i].last > r[i].first ? "-" + std::to_string(r[i].last) : "");
+  if (r.size() > 6) list += ", ...";
+  const int n = p.velocities.repaired_frames;
+  return p.name + ": repaired " + std::to_string(n) + " capture-glitch frame" +
+         (n == 1 ? "" : "s") + " (frames " + list + ")";
+}
+
 // The effectors whose summed speed the body's list segments: all four limbs in per-part mode.
 std::vector<BodyPart> body_effectors(const AnalysisOptions& o) {
   if (o.per_part) return {kLimbParts.begin(), kLimbParts.end()};
@@ -421,6 +435,8 @@ Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions&
     return Ok{};
   });
   if (!velocities) return velocities.error();
+  for (const PerformerAnalysis& p : a.performers)
+    if (p.velocities.repaired_frames > 0) a.warnings.push_back(repair_warning(p));
   clock.lap("velocities", 0.2);
 
   a.alignments.resize(k_count);

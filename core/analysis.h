@@ -116,7 +116,9 @@ struct PerformerAnalysis {
   bool mirrored = false;
   Motion motion;  // prepared: mirrored, resampled, normalised, placed on the floor
   BodyMap map;
-  EffectorVelocities velocities;  // of the alignment effectors (AnalysisOptions)
+  // Of the alignment effectors (AnalysisOptions); velocities.repaired holds the capture-glitch
+  // frames repaired (frames of `motion`), each performer with any named in Analysis::warnings.
+  EffectorVelocities velocities;
   // Stop frames of the whole body (the main segmentation), strictly increasing, 0 first and
   // motion.frame_count - 1 last.
   std::vector<int> segment_frames;
@@ -185,7 +187,8 @@ struct Analysis {
   BaselineSegmentation baseline;
   double max_reconstruction_error_rad = 0.0;  // over all performers
   std::vector<StageTiming> timings;           // in stage order, then "total"
-  std::vector<std::string> warnings;          // e.g. a DTW path touching its band's edge
+  // E.g. a performer retargeted, its capture glitches repaired, a DTW path touching its band.
+  std::vector<std::string> warnings;
 };
 
 // Runs the analysis. Errors: fewer than two performers, a reference or mirror index out of range,

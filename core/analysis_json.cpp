@@ -47,6 +47,10 @@ nlohmann::ordered_json performer_json(const PerformerAnalysis& p, const std::vec
   j["baseline_segment_frames"] = baseline;
   j["velocity_scale"] = p.velocities.scale;
   j["clamped_frames"] = p.velocities.clamped_frames;
+  j["repaired_frames"] = p.velocities.repaired_frames;
+  nlohmann::ordered_json repaired = nlohmann::ordered_json::array();
+  for (const FrameInterval& r : p.velocities.repaired) repaired.push_back({r.first, r.last});
+  j["repaired_intervals"] = repaired;
   j["max_reconstruction_error_rad"] = p.max_reconstruction_error_rad;
   return j;
 }

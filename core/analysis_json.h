@@ -12,8 +12,9 @@ struct AnalysisJsonOptions {
 };
 
 // Keys: reference, fps, performers[k] {file, frames, fps, source_frames, source_fps, mirrored,
-// segment_frames, part_segment_frames (per-part mode), baseline_segment_frames,
-// max_reconstruction_error_rad},
+// segment_frames, part_segment_frames (per-part mode), baseline_segment_frames, velocity_scale,
+// clamped_frames, repaired_frames and repaired_intervals (the capture-glitch frames repaired,
+// [[first, last], ...] both included, in `frames`' frames), max_reconstruction_error_rad},
 // alignments[k] ({path: [[reference frame, frame of k], ...], cost, band, touched_band_edge};
 // null for the reference), timeline_length, speed_curve, gaussians [{weight (the amplitude w of
 // w exp(-(t-c)^2 / 2 sigma^2), curve units), mixing_weight, center, sigma}] in timeline (path

@@ -1,6 +1,6 @@
 // Capture-glitch repair of the effector tracks (issue 12 item 6): it repairs the real glitches of
 // the salsa lead and the start-up transients, cannot erase the movement of a limb that moves in a
-// few per cent of the frames, and repairs the same times in a slowed copy.
+// few per cent of the frames, repairs the same times in a slowed copy, and is reported.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,9 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis.h"
+#include "core/analysis_json.h"
 #include "core/bvh.h"
 #include "core/demo.h"
 #include "core/demo_random.h"
+#include "core/demo_skeleton.h"
 #include "core/effector_velocity.h"
 #include "core/min_jerk.h"
 #include "core/time_warp.h"
@@ -232,6 +235,52 @@ TEST(GlitchRepair, ASlowedCopyRepairsTheSameTimes) {
     EXPECT_NEAR(slow_seconds, seconds, static_cast<double>(v.repaired.size()) * m.frame_time)
         << factor;
   }
+}
+
+// The demo pair with performer B's left arm thrown 40 degrees out of its path for one frame.
+std::vector<NamedMotion> demo_with_one_glitch(int frame) {
+  const auto& pair = testing::cached_demo_pair();
+  Motion b = pair[1].motion;
+  b.rotation(frame, demo::LeftArm) =
+      b.rotation(frame, demo::LeftArm) * quat_axis_angle(Axis::Z, deg_to_rad(40.0));
+  return {{pair[0].name, pair[0].motion}, {pair[1].name, b}};
+}
+
+TEST(GlitchRepair, TheAnalysisReportsRepairedFramesInItsJsonAndWarnings) {
+  auto r = analyze(demo_with_one_glitch(600));
+  ASSERT_TRUE(r.ok()) << r.error().what();
+  EXPECT_EQ(r->performers[0].velocities.repaired_frames, 0);
+  EXPECT_EQ(r->performers[1].velocities.repaired, (std::vector<FrameInterval>{{599, 601}}));
+  const std::string expected = "performer-b: repaired 3 capture-glitch frames (frames 599-601)";
+  EXPECT_NE(std::find(r->warnings.begin(), r->warnings.end(), expected), r->warnings.end());
+  for (const std::string& w : r->warnings) EXPECT_EQ(w.find("performer-a"), std::string::npos) << w;
+  const nlohmann::ordered_json j = analysis_json(*r);
+  EXPECT_EQ(j["performers"][0]["repaired_frames"], 0);
+  EXPECT_EQ(j["performers"][0]["repaired_intervals"], nlohmann::ordered_json::array());
+  EXPECT_EQ(j["performers"][1]["repaired_frames"], 3);
+  EXPECT_EQ(j["performers"][1]["repaired_intervals"],
+            nlohmann::ordered_json::parse("[[599, 601]]"));
+}
+
+TEST(GlitchRepair, TheSalsaAnalysisWarnsOfTheLeadsGlitches) {
+  const std::string a = testing::shared_data("cmu-salsa/60_10_scaled.bvh");
+  const std::string b = testing::shared_data("cmu-salsa/61_10_scaled.bvh");
+  KOSEI_REQUIRE_FILE(a);
+  KOSEI_REQUIRE_FILE(b);
+  AnalysisOptions o;
+  o.mirrored = {1};
+  auto r = analyze(
+      {{a, load("cmu-salsa/60_10_scaled.bvh")}, {b, load("cmu-salsa/61_10_scaled.bvh")}}, o);
+  ASSERT_TRUE(r.ok()) << r.error().what();
+  const std::vector<std::string> expected = {
+      a + ": repaired 38 capture-glitch frames (frames 0-4, 304-320, 351-366)",
+      b + ": repaired 5 capture-glitch frames (frames 0-4)"};
+  for (const std::string& w : expected)
+    EXPECT_NE(std::find(r->warnings.begin(), r->warnings.end(), w), r->warnings.end()) << w;
+  const nlohmann::ordered_json j = analysis_json(*r);
+  EXPECT_EQ(j["performers"][0]["repaired_frames"], 38);
+  EXPECT_EQ(j["performers"][0]["repaired_intervals"],
+            nlohmann::ordered_json::parse("[[0, 4], [304, 320], [351, 366]]"));
 }
 
 }  // namespace

@@ -67,8 +67,8 @@ struct FrameInterval {
 //   (30 fps), 0.8 S on the waves, 0.6 S on the demo pair, 3.5 S at the salsa follower's 99.9th
 //   percentile; the salsa lead's glitch runs jump by 10-54 S, the start-up transients of both
 //   salsa files (hands up to 19 cm per frame in frames 1-3) by 10-16 S from rest. Smaller spikes
-//   of the lead (its feet at frames 190-291, single steps between its glitches at 352-373) jump
-//   by 2-6 S and are left alone.
+//   of the lead (its right foot's frames 1-2, its feet at frames 190-291, single steps between
+//   its glitches at 352-373) jump by 2-6 S and are left alone.
 // - Steps longer than K S / 2 around the jump: every jump above K S has one next to it (a jump
 //   is at most the sum of its two steps), and the run spreads the repair over the fast steps of
 //   the same glitch: the salsa lead's left hand jumps 14 cm at frame 317 among 3.6-4.9 cm steps
@@ -80,12 +80,14 @@ struct FrameInterval {
 //   where its jump reaches 1.0 K S: 0.43).
 // - Tempo: a copy slowed k times (time_warp.h) has its steps and jumps divided by k, and S with
 //   them, so (1) and (2) select the same stretches in time (the salsa lead slowed 2 and 3 times:
-//   0-4, 304-320 and 351-366 again); a window in frames or a limit in units per second would not.
+//   0-4, 304-320 and 351-366 again, within a frame of the copy); a window in frames or a limit in
+//   units per second would not.
 // - The body-frame tracks, not the heading: the body frame turns with the hips' heading
 //   (floor_alignment.h), which jumps by -24, -15, -35 degrees at the salsa lead's frames 315-317,
 //   but there the whole root rotation glitches and moves every joint relative to the waist: with
 //   the heading interpolated over 299-318 the left hand still steps 15.1 cm at frame 317 (14.3
-//   with it), the left foot 30.2 (31.5). The tracks carry both, and one criterion repairs them.
+//   with the measured heading), the left foot 30.2 (31.5). The tracks carry both, and one
+//   criterion repairs them.
 // The glitches of `track` for scale `scale` and factor `factor`: the frames each glitch run
 // joins, as intervals (both ends included, sorted, disjoint). Empty for fewer than 3 positions,
 // factor <= 0 or scale <= 0.
@@ -93,11 +95,12 @@ std::vector<FrameInterval> find_glitches(std::span<const Vec3> track, double sca
 
 // Repairs the glitches of find_glitches(track, scale, factor) in place and returns them. The
 // steps of an interior run are replaced by the linear interpolation between the steps just
-// before and just after it (the velocity across the glitch continues the trajectory's); a run
-// touching the first or last frame is held at the nearest frame outside it. The positions before
-// the first repaired run are unchanged, later ones move by the displacement the repair removed
-// (constant between runs: only the track's velocities are meaningful after a glitch that does
-// not come back). A track that is one run from end to end is left unchanged (nothing good to
+// before and just after it (the velocity across the glitch continues the trajectory's); the
+// frames of a run from the first frame are held at the frame its last step reaches, those of a
+// run to the last frame at the frame its first step leaves. Outside the runs, the frames up to
+// the first interior run keep their positions, later ones move by the displacement the repair
+// removed (constant between runs: only the track's velocities are meaningful after a glitch that
+// does not come back). A track that is one run from end to end is left unchanged (nothing good to
 // repair from), and so is a track without glitches (bit for bit).
 std::vector<FrameInterval> repair_glitches(std::vector<Vec3>& track, double scale, double factor);
 

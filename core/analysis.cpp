@@ -309,41 +309,16 @@ std::vector<std::vector<double>> performer_speeds(const std::vector<PerformerAna
   return out;
 }
 
-// The largest angle between the motion's rotations and the recomposed ones, and the largest root
-// position difference. The recomposed values are recompose(m, d)'s (the same operations on the
-// same BasicCursor values, so the same bits), computed frame by frame instead of as a whole copy
-// of the motion: on a 10 minute performance that copy was the largest transient allocation of
-// the analysis.
-std::pair<double, double> reconstruction_error(const Motion& m, const Decomposition& d) {
-  const int joints = d.joint_count;
-  std::vector<BasicCursor> cursors = basic_cursors(d);
-  LargestAngle angle;
-  double root = 0.0;
-  for (int f = 0; f < d.frame_count; ++f)
-    for (int j = 0; j < joints; ++j) {
-      BasicCursor& c = cursors[j];
-      c.seek(f);
-      const size_t i = static_cast<size_t>(f) * joints + j;
-      angle.add(m.rotations[i], (c.rotation() * d.style[i]).normalized());
-      if (j == 0)
-        root = std::max(root, (m.root_positions[f] - (c.translation() + d.root_style[f])).norm());
-    }
-  return {angle.value(), root};
-}
-
 Status decompose_performer(PerformerAnalysis& p) {
   const JointBoundaries boundaries =
       part_boundaries(p.motion.skeleton, p.map, p.part_segment_frames);
-  auto d = decompose(p.motion, p.map, boundaries);
+  ReconstructionError check;
+  auto d = decompose(p.motion, p.map, boundaries, &check);
   if (!d) return Error{p.name, 0, d.error().what()};
   p.decomposition = std::move(d.value());
+  p.max_reconstruction_error_rad = check.max_angle_rad;
+  p.max_root_reconstruction_error = check.max_root;
   return Ok{};
-}
-
-void check_reconstruction(PerformerAnalysis& p) {
-  const auto [angle, root] = reconstruction_error(p.motion, p.decomposition);
-  p.max_reconstruction_error_rad = angle;
-  p.max_root_reconstruction_error = root;
 }
 
 }  // namespace
@@ -517,10 +492,6 @@ Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions&
   Status decomposed =
       for_each_index(k_count, threads, [&](int k) { return decompose_performer(a.performers[k]); });
   if (!decomposed) return decomposed.error();
-  for_each_index(k_count, threads, [&](int k) -> Status {
-    check_reconstruction(a.performers[k]);
-    return Ok{};
-  });
   for (const PerformerAnalysis& p : a.performers)
     a.max_reconstruction_error_rad =
         std::max(a.max_reconstruction_error_rad, p.max_reconstruction_error_rad);

@@ -105,18 +105,26 @@ Quat positive_w(const Quat& q) {
 }
 
 // Fills the style (rotation and translation) of every joint at frame f; cursors[j] is joint j's.
-void frame_style(const Motion& m, Decomposition& d, std::vector<BasicCursor>& cursors, int f) {
+// The styles of frame f; with `angle`, also the reconstruction error's terms of the frame.
+void frame_style(const Motion& m, Decomposition& d, std::vector<BasicCursor>& cursors, int f,
+                 LargestAngle* angle, double& root_error) {
   const int joints = d.joint_count;
   const bool translated = !d.translation_style.empty();
   for (int j = 0; j < joints; ++j) {
     BasicCursor& c = cursors[j];
     c.seek(f);
     const size_t i = static_cast<size_t>(f) * joints + j;
-    d.style[i] = positive_w(c.rotation().conjugate() * m.rotations[i]);
-    if (j == 0)
-      d.root_style[f] = m.root_positions[f] - c.translation();
-    else if (translated)
+    const Quat basic = c.rotation();
+    d.style[i] = positive_w(basic.conjugate() * m.rotations[i]);
+    if (angle) angle->add(m.rotations[i], (basic * d.style[i]).normalized());
+    if (j == 0) {
+      const Vec3 t = c.translation();
+      d.root_style[f] = m.root_positions[f] - t;
+      if (angle)
+        root_error = std::max(root_error, (m.root_positions[f] - (t + d.root_style[f])).norm());
+    } else if (translated) {
       d.translation_style[i] = m.translations[i] - c.translation();
+    }
   }
 }
 
@@ -221,7 +229,7 @@ std::vector<std::uint8_t> heading_joints(const Skeleton& skeleton, const BodyMap
 }
 
 Result<Decomposition> decompose(const Motion& motion, const BodyMap& map,
-                                const JointBoundaries& boundaries) {
+                                const JointBoundaries& boundaries, ReconstructionError* check) {
   if (motion.frame_count < 1) return Error{"", 0, "the motion has no frames to decompose"};
   const int joints = motion.joint_count(), frames = motion.frame_count;
   if (std::string p = validate_boundaries(boundaries, frames, joints); !p.empty())
@@ -242,7 +250,11 @@ Result<Decomposition> decompose(const Motion& motion, const BodyMap& map,
   // Frame by frame (the arrays are frame-major): each style is the same computation as joint by
   // joint, so the order does not change a bit.
   std::vector<BasicCursor> cursors = basic_cursors(d);
-  for (int f = 0; f < frames; ++f) frame_style(motion, d, cursors, f);
+  LargestAngle angle;
+  double root_error = 0.0;
+  for (int f = 0; f < frames; ++f)
+    frame_style(motion, d, cursors, f, check ? &angle : nullptr, root_error);
+  if (check) *check = {angle.value(), root_error};
   return d;
 }
 

@@ -133,10 +133,23 @@ struct Decomposition {
 // The heading joints of a skeleton: 1 for root_to_waist(skeleton, map), 0 elsewhere.
 std::vector<std::uint8_t> heading_joints(const Skeleton& skeleton, const BodyMap& map);
 
+// How exactly basic (+) style gives back the input: the largest angle between a joint's input
+// rotation and (basic * style).normalized(), and the largest distance between the input root
+// position and basic + root style. A consistency check of the decomposition (true for any
+// boundaries), not evidence about them.
+struct ReconstructionError {
+  double max_angle_rad = 0.0;
+  double max_root = 0.0;  // file units
+};
+
 // Decomposes a valid motion (validate_motion) at `boundaries`; `map` says where the waist is.
-// Errors: no frames, or validate_boundaries() fails.
+// With `check`, also measures the reconstruction error, from the same basic rotations and
+// translations that recompose(motion, d) uses (the same bits), while they are at hand: a
+// separate pass would compute every slerp twice. Errors: no frames, or validate_boundaries()
+// fails.
 Result<Decomposition> decompose(const Motion& motion, const BodyMap& map,
-                                const JointBoundaries& boundaries);
+                                const JointBoundaries& boundaries,
+                                ReconstructionError* check = nullptr);
 
 // Empty when the sizes of `d` agree (style, root_style, translation_style, keys and heading_joint
 // against frame_count and joint_count, at least one key per joint, key frames non-decreasing),

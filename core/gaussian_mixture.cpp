@@ -688,12 +688,29 @@ std::vector<double> smooth_gaussian(std::span<const double> x, double sigma) {
   for (int k = -radius; k <= radius; ++k)
     total += kernel[k + radius] = std::exp(-0.5 * (k / sigma) * (k / sigma));
   for (double& w : kernel) w /= total;
-  for (int t = 0; t < n; ++t) {
+  // Every output sums its taps in the same order (k ascending, from 0.0), so the result does not
+  // depend on how the loops are arranged. The samples whose taps all fall inside the curve run
+  // tap-major: the inner loop over t has no dependency and vectorises, which makes the long
+  // kernels of the boundary confidence's timing noise (radius 240 at 120 Hz) about 4x faster
+  // than one dependent chain per output. The others clamp their indices.
+  const int first_inner = std::min(radius, n), last_inner = n - 1 - radius;
+  auto clamped_sum = [&](int t) {
     double sum = 0.0;
     for (int k = -radius; k <= radius; ++k)
       sum += kernel[k + radius] * x[std::clamp(t + k, 0, n - 1)];
-    out[t] = sum;
+    return sum;
+  };
+  for (int t = 0; t < first_inner; ++t) out[t] = clamped_sum(t);
+  if (last_inner >= first_inner) {
+    double* o = out.data();
+    std::fill(o + first_inner, o + last_inner + 1, 0.0);
+    for (int k = -radius; k <= radius; ++k) {
+      const double w = kernel[k + radius];
+      const double* in = x.data() + k;
+      for (int t = first_inner; t <= last_inner; ++t) o[t] += w * in[t];
+    }
   }
+  for (int t = std::max(first_inner, last_inner + 1); t < n; ++t) out[t] = clamped_sum(t);
   return out;
 }
 

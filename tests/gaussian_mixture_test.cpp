@@ -308,6 +308,31 @@ TEST(GaussianMixture, SmoothingKeepsConstantsAndIsNormalised) {
   EXPECT_GT(ramp[0], 3.9);
 }
 
+// The definition, one output at a time: the tap-major loop of smooth_gaussian must give the same
+// bits (each output sums the same products in the same order), for curves shorter than, as long
+// as and longer than the kernel.
+TEST(GaussianMixture, SmoothingEqualsTheEdgeClampedSumBitForBit) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal;
+  for (const int n : {1, 2, 7, 25, 49, 50, 300})
+    for (const double sigma : {0.4, 1.0, 3.0, 6.0, 60.0}) {
+      std::vector<double> x(n);
+      for (double& v : x) v = normal(rng);
+      const int radius = static_cast<int>(std::min(std::ceil(4.0 * sigma), 4.0 * n + 4.0));
+      std::vector<double> kernel;
+      double total = 0.0;
+      for (int k = -radius; k <= radius; ++k)
+        total += kernel.emplace_back(std::exp(-0.5 * (k / sigma) * (k / sigma)));
+      for (double& w : kernel) w /= total;
+      const std::vector<double> s = smooth_gaussian(x, sigma);
+      for (int t = 0; t < n; ++t) {
+        double sum = 0.0;
+        for (int k = -radius; k <= radius; ++k)
+          sum += kernel[k + radius] * x[std::clamp(t + k, 0, n - 1)];
+        ASSERT_EQ(s[t], sum) << "n " << n << ", sigma " << sigma << ", t " << t;
+      }
+    }
+}
 TEST(GaussianMixture, WindowedFitRecoversEveryBumpOnce) {
   const std::vector<Bump> bumps = long_bumps(5);
   MixtureOptions o;

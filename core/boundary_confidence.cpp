@@ -43,19 +43,6 @@ std::vector<Chunk> plan_chunks(int length, const SegmentBoundaries& b, double ch
   return chunks;
 }
 
-// Smoothly varying noise of unit RMS, `length` samples, correlated over `correlation` samples.
-std::vector<double> smooth_noise(DemoRandom& rng, int length, double correlation) {
-  std::vector<double> n(static_cast<size_t>(length));
-  for (double& v : n) v = rng.normal();
-  n = smooth_gaussian(n, correlation);
-  double sum = 0.0;
-  for (double v : n) sum += v * v;
-  const double rms = std::sqrt(sum / std::max(1, length));
-  if (rms > 0.0)
-    for (double& v : n) v /= rms;
-  return n;
-}
-
 // x at fractional sample u (linear, clamped to the ends).
 double sample_at(const std::vector<double>& x, double u) {
   const double last = static_cast<double>(x.size() - 1);
@@ -63,6 +50,28 @@ double sample_at(const std::vector<double>& x, double u) {
   const size_t i = static_cast<size_t>(std::floor(v));
   const size_t j = std::min(i + 1, x.size() - 1);
   return x[i] + (v - static_cast<double>(i)) * (x[j] - x[i]);
+}
+
+// Smoothly varying noise of unit RMS, `length` samples, correlated over `correlation` samples:
+// white noise on a grid of spacing h = max(1, correlation / 4) samples, smoothed by a Gaussian
+// of correlation / h grid steps and read between the grid points linearly, then rescaled. At
+// h = 1 that is white noise smoothed at every sample; a coarser grid gives the same kind of
+// curve at a cost that does not grow with the correlation (the timing offsets, correlated over
+// 0.5 s, took 481 kernel taps per sample at 120 Hz: a sixth of the salsa pair's analysis).
+std::vector<double> smooth_noise(DemoRandom& rng, int length, double correlation) {
+  const double h = std::max(1.0, correlation / 4.0);
+  const int grid = static_cast<int>(std::ceil(std::max(0, length - 1) / h)) + 1;
+  std::vector<double> g(static_cast<size_t>(grid));
+  for (double& v : g) v = rng.normal();
+  g = smooth_gaussian(g, correlation / h);
+  std::vector<double> n(static_cast<size_t>(std::max(0, length)));
+  for (int t = 0; t < length; ++t) n[t] = sample_at(g, t / h);
+  double sum = 0.0;
+  for (double v : n) sum += v * v;
+  const double rms = std::sqrt(sum / std::max(1, length));
+  if (rms > 0.0)
+    for (double& v : n) v /= rms;
+  return n;
 }
 
 // One perturbed copy of a chunk's curve and the warp it was replayed through, sampled at `rate`

@@ -31,13 +31,17 @@
 namespace kosei {
 
 // The defaults (issue 12): with them a boundary of confidence >= 0.5 of one take reappears, within
-// 100 ms, in the analyses of that take with other partners in 99.5% (eleven takes of one waving
-// movement, every pair) and 95% (three walks) of the cases, against a mean F1 of all boundaries
-// of 0.98 and 0.90; 85% and 65% of the boundaries are that confident (kosei-cli stability
+// 100 ms, in the analyses of that take with other partners in 99.7% (eleven takes of one waving
+// movement, every pair) and 96% (three walks) of the cases, against a mean F1 of all boundaries
+// of 0.98 and 0.90; 78% and 76% of the boundaries are that confident (kosei-cli stability
 // partners). Weaker perturbations (a third of these spreads, no timing offsets) left 90-95% of the
-// boundaries confident without telling the unstable ones apart.
+// boundaries confident without telling the unstable ones apart. 16 perturbations, not 8: a
+// confidence is a share of draws, and with 8 the walks' confident share reappearing ranged over
+// 0.93-0.97 with the seed (6 seeds; 0.95-0.98 with 16). The refits stop at a relative change of
+// 1e-5 (1e-6 gave the same figures for about a third more cost; 1e-4 stopped them near their start
+// and made boundaries look surer than they are: 0.92-0.96).
 struct ConfidenceOptions {
-  int perturbations = 8;  // per chunk; 0: no perturbations, every confidence 1
+  int perturbations = 16;  // per chunk; 0: no perturbations, every confidence 1
   double tolerance_s = 0.05;
   double weight_spread = 0.7;  // s
   double timing_jitter_s = 0.05;
@@ -47,7 +51,7 @@ struct ConfidenceOptions {
   double warp_rate = 0.15;
   double warp_offset_s = 0.1;
   double max_rate = 60.0;  // samples per second of the perturbed copies
-  double em_tolerance = 1e-6;
+  double em_tolerance = 1e-5;
   double chunk_s = 20.0;
   std::uint64_t seed = 1;
 };

@@ -12,6 +12,9 @@ endif()
 option(KOSEI_BUILD_VIEWER "Build the OpenGL viewer and render library" ON)
 option(KOSEI_BUILD_TESTS "Build the test suite" ON)
 option(KOSEI_BUILD_BENCH "Build the Google Benchmark target `bench`" ON)
+# The Python module `kosei` (python/); the core is then built position-independent so that it can
+# link into the module.
+option(KOSEI_BUILD_PYTHON "Build the Python module kosei (pybind11, numpy)" ON)
 option(KOSEI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # libFuzzer targets for the file readers (clang only; scripts/fuzz.sh builds and runs them).
 option(KOSEI_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
@@ -47,8 +50,22 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(TinyGLTF REQUIRED)
 
+if(KOSEI_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  # Debian's interpreter (python3-numpy, python3-dev) rather than one that comes first on PATH
+  # (pyenv, a virtualenv without numpy); -DPython_EXECUTABLE=... chooses another.
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+endif()
+
 add_subdirectory(core)
 add_subdirectory(cli)
+if(KOSEI_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(KOSEI_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -15,6 +15,7 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libglm-dev libtinygltf-dev libstb-dev
   libglfw3-dev libimgui-dev libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0
   libgtest-dev libbenchmark-dev
+  pybind11-dev python3-dev python3-numpy  # the Python module (python/, tests/python)
   clang libclang-rt-14-dev  # the fuzz targets (scripts/fuzz.sh, ctest fuzz_readers)
 )
 # Node.js runs the glTF validator the tests use. These count as present when the commands are:
@@ -48,13 +49,15 @@ configure_and_build() {
 }
 
 # The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer (issue 7), in a
-# build of its own (optimised, so that it runs in minutes). The fuzz targets are sanitized builds
-# already and do not run twice. KOSEI_SANITIZE_TESTS=0 skips this pass (quick local runs).
+# build of its own (optimised, so that it runs in minutes), without the Python module (an ASan
+# library cannot load into an interpreter that was not started with the ASan runtime). The fuzz
+# targets are sanitized builds already and do not run twice. KOSEI_SANITIZE_TESTS=0 skips this
+# pass (quick local runs).
 sanitized_tests() {
   [ "${KOSEI_SANITIZE_TESTS:-1}" = 0 ] && return 0
   local san="${KOSEI_SANITIZE_BUILD_DIR:-$build-sanitize}"
   cmake -S "$here" -B "$san" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKOSEI_SANITIZE=ON \
-    -DKOSEI_BUILD_BENCH=OFF
+    -DKOSEI_BUILD_BENCH=OFF -DKOSEI_BUILD_PYTHON=OFF
   cmake --build "$san" -j "$jobs"
   UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir "$san" --output-on-failure -j "$jobs"
 }

@@ -38,3 +38,12 @@ if(KOSEI_CLANGXX AND NOT KOSEI_SANITIZE)
   set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 1200 ENVIRONMENT
     "KOSEI_FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz-build;KOSEI_SHARED_DATA_DIR=${PROJECT_SOURCE_DIR}/../shared/data")
 endif()
+
+# The Python module against kosei-cli (tests/python), with Debian's interpreter.
+if(KOSEI_BUILD_PYTHON)
+  add_test(NAME python_module
+           COMMAND ${Python_EXECUTABLE} -m unittest -v test_module
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;KOSEI_CLI=$<TARGET_FILE:kosei-cli>;KOSEI_SHARED_DATA_DIR=${PROJECT_SOURCE_DIR}/../shared/data;PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -47,6 +47,26 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(TinyGLTF REQUIRED)
 
+# The layer order of core/ and app/ (cmake/check_layers.cmake): checked now, and by the build
+# (target check_layers, before any library) whenever a source file changes.
+include(cmake/check_layers.cmake)
+file(GLOB_RECURSE KOSEI_LAYER_CHECK_INPUTS CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/core/*.h ${PROJECT_SOURCE_DIR}/core/*.cpp
+     ${PROJECT_SOURCE_DIR}/render/*.h ${PROJECT_SOURCE_DIR}/render/*.cpp
+     ${PROJECT_SOURCE_DIR}/app/*.h ${PROJECT_SOURCE_DIR}/app/*.cpp
+     ${PROJECT_SOURCE_DIR}/cli/*.h ${PROJECT_SOURCE_DIR}/cli/*.cpp
+     ${PROJECT_SOURCE_DIR}/bench/*.h ${PROJECT_SOURCE_DIR}/bench/*.cpp
+     ${PROJECT_SOURCE_DIR}/fuzz/*.h ${PROJECT_SOURCE_DIR}/fuzz/*.cpp)
+add_custom_command(
+  OUTPUT ${CMAKE_BINARY_DIR}/check_layers.stamp
+  COMMAND ${CMAKE_COMMAND} -DKOSEI_ROOT=${PROJECT_SOURCE_DIR}
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake
+  COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_BINARY_DIR}/check_layers.stamp
+  DEPENDS ${KOSEI_LAYER_CHECK_INPUTS} ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake
+  COMMENT "Checking the layer order of core/ and app/"
+  VERBATIM)
+add_custom_target(check_layers ALL DEPENDS ${CMAKE_BINARY_DIR}/check_layers.stamp)
+
 add_subdirectory(core)
 add_subdirectory(cli)
 if(KOSEI_BUILD_FUZZ)

@@ -1,12 +1,38 @@
 # kosei: the viewer/editor. Wires core, render, GLFW and Dear ImGui together. Everything but main()
-# is the kosei_app library, so that tests/app can test the editor's logic (blend editing, scripts,
-# files) without a window.
-file(GLOB KOSEI_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM KOSEI_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-add_library(kosei_app STATIC ${KOSEI_APP_SOURCES})
-target_link_libraries(kosei_app PUBLIC kosei_core kosei_render glfw PkgConfig::IMGUI OpenGL::EGL)
-kosei_warnings(kosei_app)
+# is in the app layers, one static library per folder, lowest first (a layer includes and links
+# only itself and layers before it; cmake/check_layers.cmake enforces it):
+#
+#   script -> editor -> scene -> ui -> platform
+#
+#   script    the headless viewer's script language (parsing; core only)
+#   editor    the window-free model: no ImGui, no GL, so that tests/app test it without a window
+#   scene     the 3D view drawn with render/ (no ImGui)
+#   ui        the Dear ImGui context and panels
+#   platform  GLFW window, EGL headless loop, captures, the frame loop
+#
+# kosei_app links every layer (for tests/app); the kosei executable is platform/main.cpp.
 
-add_executable(kosei main.cpp)
+# kosei_app_layer(NAME SOURCES a.cpp ... HEADERS a.h ... PUBLIC deps... PRIVATE deps...): the
+# library kosei_app_NAME from the files of app/NAME, listed by name.
+function(kosei_app_layer name)
+  cmake_parse_arguments(LAYER "" "" "SOURCES;HEADERS;PUBLIC;PRIVATE" ${ARGN})
+  add_library(kosei_app_${name} STATIC ${LAYER_SOURCES} ${LAYER_HEADERS})
+  target_link_libraries(kosei_app_${name} PUBLIC ${LAYER_PUBLIC} PRIVATE ${LAYER_PRIVATE})
+  add_dependencies(kosei_app_${name} check_layers)
+  kosei_warnings(kosei_app_${name})
+endfunction()
+
+set(KOSEI_APP_LAYERS script editor scene ui platform)
+set(KOSEI_APP_LAYERS ${KOSEI_APP_LAYERS} PARENT_SCOPE)  # for the header check (tests/)
+foreach(layer ${KOSEI_APP_LAYERS})
+  add_subdirectory(${layer})
+endforeach()
+
+add_library(kosei_app INTERFACE)
+foreach(layer ${KOSEI_APP_LAYERS})
+  target_link_libraries(kosei_app INTERFACE kosei_app_${layer})
+endforeach()
+
+add_executable(kosei platform/main.cpp)
 target_link_libraries(kosei PRIVATE kosei_app)
 kosei_warnings(kosei)

@@ -9,9 +9,9 @@
 #include <string>
 
 #include "bench/long_performance.h"
-#include "core/analysis.h"
-#include "core/bvh.h"
-#include "core/demo.h"
+#include "core/analysis/analysis.h"
+#include "core/demo/demo.h"
+#include "core/formats/bvh.h"
 
 namespace kosei::bench {
 namespace {

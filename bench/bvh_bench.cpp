@@ -3,8 +3,8 @@
 #include <benchmark/benchmark.h>
 
 #include "bench/long_performance.h"
-#include "core/bvh.h"
-#include "core/file_io.h"
+#include "core/base/file_io.h"
+#include "core/formats/bvh.h"
 
 namespace kosei::bench {
 namespace {

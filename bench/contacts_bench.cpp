@@ -5,9 +5,9 @@
 #include <benchmark/benchmark.h>
 
 #include "bench/long_performance.h"
-#include "core/blend_cleanup.h"
-#include "core/bvh.h"
-#include "core/demo.h"
+#include "core/contacts/blend_cleanup.h"
+#include "core/demo/demo.h"
+#include "core/formats/bvh.h"
 
 namespace kosei::bench {
 namespace {

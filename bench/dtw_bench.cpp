@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/dtw.h"
+#include "core/analysis/dtw.h"
 
 namespace kosei {
 namespace {

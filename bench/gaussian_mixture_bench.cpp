@@ -6,8 +6,8 @@
 #include <random>
 #include <vector>
 
-#include "core/gaussian_mixture.h"
-#include "core/segmentation.h"
+#include "core/analysis/gaussian_mixture.h"
+#include "core/analysis/segmentation.h"
 
 namespace kosei {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "bench/long_performance.h"
-#include "core/bvh.h"
+#include "core/formats/bvh.h"
 
 int main(int argc, char** argv) {
   if (argc < 2 || argc > 3) {

@@ -5,8 +5,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/bvh.h"
-#include "core/timebase.h"
+#include "core/formats/bvh.h"
+#include "core/model/timebase.h"
 
 namespace kosei::bench {
 

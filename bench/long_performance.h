@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/analysis.h"
-#include "core/motion.h"
+#include "core/analysis/analysis.h"
+#include "core/model/motion.h"
 
 namespace kosei::bench {
 

@@ -4,8 +4,8 @@
 #include <benchmark/benchmark.h>
 
 #include "bench/long_performance.h"
-#include "core/bvh.h"
-#include "core/synthesis.h"
+#include "core/formats/bvh.h"
+#include "core/synthesis/synthesis.h"
 
 namespace kosei::bench {
 namespace {

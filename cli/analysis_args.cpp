@@ -2,7 +2,7 @@
 
 #include <iostream>
 
-#include "core/motion_io.h"
+#include "core/formats/motion_io.h"
 
 namespace kosei::cli {
 

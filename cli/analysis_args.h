@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "cli/args.h"
-#include "core/analysis.h"
+#include "core/analysis/analysis.h"
 
 namespace kosei::cli {
 

@@ -4,9 +4,9 @@
 
 #include "cli/analysis_args.h"
 #include "cli/commands.h"
-#include "core/analysis_json.h"
-#include "core/file_io.h"
-#include "core/motion_io.h"
+#include "core/base/file_io.h"
+#include "core/formats/motion_io.h"
+#include "core/session/analysis_json.h"
 
 namespace kosei::cli {
 

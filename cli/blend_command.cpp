@@ -8,11 +8,11 @@
 
 #include "cli/analysis_args.h"
 #include "cli/commands.h"
-#include "core/blend_cleanup.h"
-#include "core/file_io.h"
-#include "core/motion_io.h"
-#include "core/session.h"
-#include "core/synthesis.h"
+#include "core/base/file_io.h"
+#include "core/contacts/blend_cleanup.h"
+#include "core/formats/motion_io.h"
+#include "core/session/session.h"
+#include "core/synthesis/synthesis.h"
 
 namespace kosei::cli {
 

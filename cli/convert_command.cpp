@@ -2,7 +2,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
-#include "core/motion_io.h"
+#include "core/formats/motion_io.h"
 
 namespace kosei::cli {
 

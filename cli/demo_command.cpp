@@ -4,9 +4,9 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
-#include "core/bvh.h"
-#include "core/demo.h"
-#include "core/file_io.h"
+#include "core/base/file_io.h"
+#include "core/demo/demo.h"
+#include "core/formats/bvh.h"
 
 namespace kosei::cli {
 

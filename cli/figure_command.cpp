@@ -5,9 +5,9 @@
 
 #include "cli/analysis_args.h"
 #include "cli/commands.h"
-#include "core/figure_svg.h"
-#include "core/file_io.h"
-#include "core/motion_io.h"
+#include "core/base/file_io.h"
+#include "core/figures/figure_svg.h"
+#include "core/formats/motion_io.h"
 
 namespace kosei::cli {
 

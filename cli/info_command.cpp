@@ -2,9 +2,9 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
-#include "core/body_map.h"
-#include "core/motion_io.h"
-#include "core/motion_summary.h"
+#include "core/formats/motion_io.h"
+#include "core/model/body_map.h"
+#include "core/session/motion_summary.h"
 
 namespace kosei::cli {
 

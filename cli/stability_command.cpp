@@ -1,11 +1,12 @@
-// kosei-cli stability: the segmentation's stability figures (core/segmentation_study.h) as JSON.
+// kosei-cli stability: the segmentation's stability figures (core/study/segmentation_study.h) as
+// JSON.
 #include <iostream>
 #include <sstream>
 
 #include "cli/analysis_args.h"
 #include "cli/commands.h"
-#include "core/file_io.h"
-#include "core/segmentation_study.h"
+#include "core/base/file_io.h"
+#include "core/study/segmentation_study.h"
 #include "nlohmann/json.hpp"
 
 namespace kosei::cli {

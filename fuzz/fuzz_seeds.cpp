@@ -6,9 +6,9 @@
 #include <iostream>
 #include <string>
 
-#include "core/bvh.h"
-#include "core/gltf_export.h"
-#include "core/motion_io.h"
+#include "core/formats/bvh.h"
+#include "core/formats/gltf_export.h"
+#include "core/formats/motion_io.h"
 
 namespace {
 

@@ -14,5 +14,6 @@ add_custom_command(
 
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(kosei_render STATIC ${KOSEI_RENDER_SOURCES} ${KOSEI_EMBEDDED_SHADERS})
-target_link_libraries(kosei_render PUBLIC kosei_core glm::glm OpenGL::OpenGL PRIVATE PkgConfig::STB)
+target_link_libraries(kosei_render PUBLIC kosei_core_model glm::glm OpenGL::OpenGL PRIVATE PkgConfig::STB)
+add_dependencies(kosei_render check_layers)
 kosei_warnings(kosei_render)

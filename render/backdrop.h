@@ -5,7 +5,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/result.h"
+#include "core/base/result.h"
 #include "render/shader.h"
 
 namespace kosei {

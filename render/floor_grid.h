@@ -4,7 +4,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/result.h"
+#include "core/base/result.h"
 #include "render/camera.h"
 #include "render/shader.h"
 

@@ -2,7 +2,7 @@
 
 #include <stb/stb_image_write.h>
 
-#include "core/file_io.h"
+#include "core/base/file_io.h"
 
 namespace kosei {
 

@@ -9,8 +9,8 @@
 #include <span>
 #include <vector>
 
-#include "core/motion.h"
-#include "core/result.h"
+#include "core/base/result.h"
+#include "core/model/motion.h"
 #include "render/camera.h"
 #include "render/mesh.h"
 #include "render/shader.h"

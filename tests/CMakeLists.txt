@@ -1,9 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Core tests: one executable; each *_test.cpp is named after the concept it tests.
-file(GLOB KOSEI_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(kosei_tests ${KOSEI_CORE_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/test_data.cpp)
+# Core and CLI tests: one executable. tests/core/<layer>/ mirrors core/<layer>/, tests/cli/ the
+# commands of kosei-cli; each *_test.cpp is named after the concept it tests. tests/support/ holds
+# the shared fixtures (test_data.h: shared data, the demo pair, small BVH/GLB builders).
+file(GLOB_RECURSE KOSEI_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+add_executable(kosei_tests ${KOSEI_CORE_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_data.cpp)
 target_link_libraries(kosei_tests PRIVATE kosei_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(kosei_tests PRIVATE
   KOSEI_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
@@ -14,9 +17,10 @@ add_dependencies(kosei_tests kosei-cli)
 gtest_discover_tests(kosei_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 if(KOSEI_BUILD_VIEWER)
-  # The editor's logic without a window (blend editing, scripts, files): tests/app/*_test.cpp.
-  file(GLOB KOSEI_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
-  add_executable(kosei_app_tests ${KOSEI_APP_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/test_data.cpp)
+  # The editor's logic without a window (blend editing, scripts, files): tests/app/<layer>/
+  # mirrors app/<layer>/.
+  file(GLOB_RECURSE KOSEI_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
+  add_executable(kosei_app_tests ${KOSEI_APP_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_data.cpp)
   target_link_libraries(kosei_app_tests PRIVATE kosei_app GTest::gtest GTest::gtest_main)
   target_compile_definitions(kosei_app_tests PRIVATE
     KOSEI_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
@@ -26,6 +30,44 @@ if(KOSEI_BUILD_VIEWER)
   gtest_discover_tests(kosei_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
                        ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/app-config")
   add_subdirectory(viewer)
+endif()
+
+# Every public header compiles on its own: one generated translation unit per header of a layer
+# (build/header_check/<path>.cpp, `#include "<path>"` and nothing else), compiled with only that
+# layer's library's usage requirements, so a header that does not include what it uses, or a layer
+# that does not link what its headers need, fails the build. Not repeated in the sanitized build.
+function(kosei_header_check target)
+  get_target_property(dir ${target} SOURCE_DIR)
+  get_target_property(sources ${target} SOURCES)
+  set(headers ${ARGN})
+  foreach(source ${sources})
+    if(source MATCHES "\\.h$")
+      list(APPEND headers ${dir}/${source})
+    endif()
+  endforeach()
+  set(units "")
+  foreach(header ${headers})
+    file(RELATIVE_PATH path ${PROJECT_SOURCE_DIR} ${header})
+    set(unit ${CMAKE_BINARY_DIR}/header_check/${path}.cpp)
+    file(CONFIGURE OUTPUT ${unit} CONTENT "#include \"${path}\"\n")
+    list(APPEND units ${unit})
+  endforeach()
+  add_library(header_check_${target} OBJECT ${units})
+  target_link_libraries(header_check_${target} PRIVATE ${target})
+  kosei_warnings(header_check_${target})
+endfunction()
+
+if(NOT KOSEI_SANITIZE)
+  foreach(layer ${KOSEI_CORE_LAYERS})
+    kosei_header_check(kosei_core_${layer})
+  endforeach()
+  if(KOSEI_BUILD_VIEWER)
+    file(GLOB KOSEI_RENDER_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/render/*.h)
+    kosei_header_check(kosei_render ${KOSEI_RENDER_HEADERS})
+    foreach(layer ${KOSEI_APP_LAYERS})
+      kosei_header_check(kosei_app_${layer})
+    endforeach()
+  endif()
 endif()
 
 # Fuzzing (issue 7): the BVH and glTF readers under libFuzzer with ASan and UBSan for 60 s each,

@@ -1,0 +1,665 @@
+#include "core/synthesis/synthesis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <system_error>
+#include <thread>
+
+namespace kosei {
+
+namespace {
+
+const ListRatios& list_ratios(const BlendRatios& r, int list) {
+  return list == 0 ? r.body : r.limbs[list - 1];
+}
+
+// --- Correspondence ---
+
+// Performer k's frame at every boundary of `seg` (TimelineSegmentation::stop_frames, repeats
+// included), checked against its own boundary list.
+Result<std::vector<int>> performer_boundaries(const Analysis& a, const TimelineSegmentation& seg,
+                                              int k) {
+  const int last = a.performers[k].motion.frame_count - 1;
+  const size_t count = std::max<size_t>(seg.boundaries.position.size(), 2);
+  if (seg.stop_frames.size() != a.performers.size() || seg.stop_frames[k].size() != count ||
+      unique_stop_frames(seg.stop_frames[k], last) != seg.performer_frames[k])
+    return Error{a.performers[k].name, 0,
+                 "its stop frames do not follow the common segmentation; cannot blend"};
+  return seg.stop_frames[k];
+}
+
+// The correspondence of one list: every performer's frames, consecutive boundaries that are equal
+// for every performer merged, and the index of each frame among the performer's own list.
+Result<CorrespondingBoundaries> correspond(const Analysis& a, const TimelineSegmentation& seg) {
+  const int k_count = static_cast<int>(a.performers.size());
+  std::vector<std::vector<int>> per(k_count);
+  for (int k = 0; k < k_count; ++k) {
+    auto u = performer_boundaries(a, seg, k);
+    if (!u) return u.error();
+    per[k] = std::move(u.value());
+  }
+  CorrespondingBoundaries c;
+  c.performers = k_count;
+  std::vector<int> row(k_count), previous;
+  for (size_t b = 0; b < per[0].size(); ++b) {
+    for (int k = 0; k < k_count; ++k) row[k] = per[k][b];
+    if (row == previous) continue;
+    c.frames.insert(c.frames.end(), row.begin(), row.end());
+    for (int k = 0; k < k_count; ++k) {
+      const std::vector<int>& own = seg.performer_frames[k];
+      c.key_index.push_back(
+          static_cast<int>(std::lower_bound(own.begin(), own.end(), row[k]) - own.begin()));
+    }
+    previous = row;
+  }
+  return c;
+}
+
+// Which list every joint of the reference uses: part_boundaries() with one marker list per body
+// part (a list holding just the part's index) tells which part's list each joint follows.
+std::vector<int> joint_lists(const PerformerAnalysis& ref, bool per_part) {
+  const int joints = ref.motion.joint_count();
+  std::vector<int> out(joints, 0);
+  if (!per_part) return out;
+  std::array<std::vector<int>, kBodyPartCount> markers;
+  for (int p = 0; p < kBodyPartCount; ++p) markers[p] = {p};
+  const JointBoundaries b = part_boundaries(ref.motion.skeleton, ref.map, markers);
+  for (int j = 0; j < joints; ++j) {
+    const int part = b.lists[b.list_of_joint[j]].front();
+    for (size_t l = 0; l < kLimbParts.size(); ++l)
+      if (part == static_cast<int>(kLimbParts[l])) out[j] = static_cast<int>(l) + 1;
+  }
+  return out;
+}
+
+// Matches every performer's joints to the reference's by name.
+Status match_joints(const Analysis& a, SynthesisSetup& s) {
+  const Skeleton& ref = a.performers[a.reference].motion.skeleton;
+  const int joints = ref.joint_count();
+  s.performer_joint.assign(static_cast<size_t>(s.performers) * joints, 0);
+  for (int k = 0; k < s.performers; ++k) {
+    const PerformerAnalysis& p = a.performers[k];
+    if (p.motion.joint_count() != joints)
+      return Error{p.name, 0,
+                   "has " + std::to_string(p.motion.joint_count()) + " joints, the reference has " +
+                       std::to_string(joints)};
+    for (int j = 0; j < joints; ++j) {
+      const int pj = p.motion.skeleton.find(ref.names[j]);
+      if (pj < 0) return Error{p.name, 0, "has no joint '" + ref.names[j] + "' to blend"};
+      s.performer_joint[static_cast<size_t>(k) * joints + j] = pj;
+    }
+  }
+  return Ok{};
+}
+
+// Checks that every performer's keys of every joint sit at the frames of its list, and that the
+// heading joints agree; fills the heading offsets.
+Status check_decompositions(const Analysis& a, SynthesisSetup& s) {
+  const int joints = static_cast<int>(s.list_of_joint.size());
+  const Decomposition& ref = a.performers[a.reference].decomposition;
+  s.heading_joint.assign(joints, 0);
+  s.heading_offset.assign(static_cast<size_t>(s.performers) * joints, 0.0);
+  for (int j = 0; j < joints; ++j) s.heading_joint[j] = ref.heading_joint[j];
+  for (int k = 0; k < s.performers; ++k) {
+    const PerformerAnalysis& p = a.performers[k];
+    const Decomposition& d = p.decomposition;
+    if (!validate_decomposition(d).empty() || d.frame_count != p.motion.frame_count)
+      return Error{p.name, 0, "its decomposition does not match its motion"};
+    for (int j = 0; j < joints; ++j) {
+      const size_t kj = static_cast<size_t>(k) * joints + j;
+      const int pj = s.performer_joint[kj];
+      const int list = s.list_of_joint[j];
+      const TimelineSegmentation& seg = list == 0 ? a.body : a.limbs[list - 1];
+      const std::vector<int>& own = seg.performer_frames[k];
+      const std::vector<BoundaryKey>& keys = d.keys[pj];
+      bool same = keys.size() == own.size();
+      for (size_t b = 0; same && b < own.size(); ++b) same = keys[b].frame == own[b];
+      if (!same)
+        return Error{p.name, 0,
+                     "the stop poses of joint '" + p.motion.skeleton.names[pj] +
+                         "' are not at its stop frames"};
+      if (d.heading_joint[pj] != s.heading_joint[j])
+        return Error{p.name, 0,
+                     "joint '" + p.motion.skeleton.names[pj] +
+                         "' is split into heading and tilt for one performer only"};
+      if (s.heading_joint[j]) {
+        const double gap = ref.keys[j].front().heading - keys.front().heading;
+        s.heading_offset[kj] = 2.0 * kPi * std::round(gap / (2.0 * kPi));
+      }
+    }
+  }
+  return Ok{};
+}
+
+// --- Blending helpers ---
+
+// The index of the largest weight (the first of equals).
+size_t heaviest(std::span<const double> w) {
+  size_t base = 0;
+  for (size_t k = 1; k < w.size(); ++k)
+    if (w[k] > w[base]) base = k;
+  return base;
+}
+
+// True when w[k] is 1 and every other weight 0.
+bool only(std::span<const double> w, size_t k) {
+  for (size_t i = 0; i < w.size(); ++i)
+    if (w[i] != (i == k ? 1.0 : 0.0)) return false;
+  return true;
+}
+
+// The rotation vector of q without choosing the shorter arc: angles up to 2 pi when w < 0, so
+// that a sign-continuous sequence of q gives a continuous sequence of vectors. Falls back to
+// quat_log() at the singular point q = -1 (a full turn about an undefined axis).
+Vec3 log_unflipped(const Quat& q) {
+  const double vn = q.vec().norm();
+  if (vn < 1e-12) return quat_log(q);
+  return q.vec() * (2.0 * std::atan2(vn, q.w()) / vn);
+}
+
+// r^x along r's own arc (no flip): (cos(x h), sin(x h) axis) for r = (cos h, sin h axis),
+// h in [0, pi]; quat_exp(x * log_unflipped(r)) with one sine and one cosine.
+Quat power_along(const Quat& r, double x) {
+  const double vn = r.vec().norm();
+  if (vn < 1e-12) {
+    if (r.w() > 0.0) return Quat(1.0, x * r.x(), x * r.y(), x * r.z());  // exact to rounding
+    return quat_exp(x * quat_log(r));
+  }
+  const double h = x * std::atan2(vn, r.w());
+  const double s = std::sin(h) / vn;
+  return Quat(std::cos(h), r.x() * s, r.y() * s, r.z() * s);
+}
+
+// exp of a rotation vector: (cos(n/2), sin(n/2)/n v) for n = |v|. The styles of neighbouring
+// frames differ by small angles, where the Taylor series (to h^10, h = n/2 < 1/8: the first
+// omitted term is below 1e-20 of the result) is exact to rounding and much cheaper than sin and
+// cos; larger angles use them.
+Quat exp_vector(const Vec3& v) {
+  const double n2 = v.squaredNorm();
+  if (n2 < 0.0625) {
+    const double h2 = 0.25 * n2;
+    const double c =
+        1.0 -
+        h2 / 2.0 * (1.0 - h2 / 12.0 * (1.0 - h2 / 30.0 * (1.0 - h2 / 56.0 * (1.0 - h2 / 90.0))));
+    const double s =
+        0.5 *
+        (1.0 -
+         h2 / 6.0 * (1.0 - h2 / 20.0 * (1.0 - h2 / 42.0 * (1.0 - h2 / 72.0 * (1.0 - h2 / 110.0)))));
+    return Quat(c, v.x() * s, v.y() * s, v.z() * s);
+  }
+  const double n = std::sqrt(n2);
+  const double s = std::sin(0.5 * n) / n;
+  return Quat(std::cos(0.5 * n), v.x() * s, v.y() * s, v.z() * s);
+}
+
+// The weighted Karcher mean for K > 2 from the base m (see blend_rotations()).
+template <typename Log>
+Quat karcher_mean(Quat m, std::span<const Quat> q, std::span<const double> w, Log log) {
+  for (int step = 0; step < 32; ++step) {
+    Vec3 v = Vec3::Zero();
+    for (size_t k = 0; k < q.size(); ++k)
+      if (w[k] != 0.0) v += w[k] * log(m.conjugate() * q[k]);
+    if (v.norm() < 1e-13) break;
+    m = (m * quat_exp(v)).normalized();
+  }
+  return m;
+}
+
+// Per output joint: 1 when some performer's style of it differs from the identity (or its
+// translation style from zero) by more than rounding (1e-15) at some frame. Unanimated joints
+// (fingers and eyes in most capture) have no style and skip the style blend.
+std::vector<std::uint8_t> styled_joints(const Analysis& a, const SynthesisSetup& s) {
+  const int joints = static_cast<int>(s.list_of_joint.size());
+  std::vector<std::uint8_t> out(joints, 0);
+  for (int k = 0; k < s.performers; ++k) {
+    const Decomposition& d = a.performers[k].decomposition;
+    for (int j = 0; j < joints; ++j) {
+      const int pj = s.performer_joint[static_cast<size_t>(k) * joints + j];
+      for (int f = 0; f < d.frame_count && !out[j]; ++f) {
+        const size_t i = static_cast<size_t>(f) * d.joint_count + pj;
+        const Vec3 t = pj == 0                       ? d.root_style[f]
+                       : d.translation_style.empty() ? Vec3::Zero()
+                                                     : d.translation_style[i];
+        out[j] = d.style[i].vec().norm() > 1e-15 || t.norm() > 1e-15;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+// --- Blending formulas ---
+
+Quat blend_rotations(std::span<const Quat> q, std::span<const double> w) {
+  const size_t base = heaviest(w);
+  if (only(w, base)) return q[base];
+  if (q.size() == 2) {
+    const size_t other = 1 - base;
+    const Quat r = quat_same_hemisphere(q[base].conjugate() * q[other], Quat::Identity());
+    return (q[base] * power_along(r, w[other])).normalized();
+  }
+  return karcher_mean(q[base], q, w, [](const Quat& r) { return quat_log(r); });
+}
+
+Quat blend_rotations_tracked(std::span<const Quat> q, std::span<const double> w,
+                             std::span<Quat> previous) {
+  for (size_t k = 0; k < q.size(); ++k) previous[k] = quat_same_hemisphere(q[k], previous[k]);
+  const size_t base = heaviest(w);
+  if (only(w, base)) return q[base];
+  const Quat& m = previous[base];
+  if (q.size() == 2) {
+    const size_t other = 1 - base;
+    return (m * power_along(m.conjugate() * previous[other], w[other])).normalized();
+  }
+  return karcher_mean(m, previous, w, log_unflipped);
+}
+
+std::vector<double> minimum_segment_lengths(std::span<const int> frames, int performers) {
+  const int segments = static_cast<int>(frames.size()) / performers - 1;
+  std::vector<double> out(std::max(segments, 0), 1.0);
+  for (int s = 0; s < segments; ++s)
+    for (int k = 0; k < performers; ++k)
+      if (frames[static_cast<size_t>(s + 1) * performers + k] ==
+          frames[static_cast<size_t>(s) * performers + k])
+        out[s] = 0.0;
+  return out;
+}
+
+std::vector<double> blend_boundary_frames(std::span<const int> frames,
+                                          std::span<const double> weights, int performers,
+                                          double last) {
+  const int n = static_cast<int>(frames.size()) / performers;
+  const std::vector<double> minimum = minimum_segment_lengths(frames, performers);
+  std::vector<double> e(n, 0.0);
+  for (int b = 1; b + 1 < n; ++b)
+    for (int k = 0; k < performers; ++k) {
+      const size_t i = static_cast<size_t>(b) * performers + k;
+      e[b] += weights[i] * frames[i];
+    }
+  e[n - 1] = last;
+  for (int b = 1; b + 1 < n; ++b) e[b] = std::max(e[b], e[b - 1] + minimum[b - 1]);
+  for (int b = n - 2; b >= 1; --b) e[b] = std::min(e[b], e[b + 1] - minimum[b]);
+  return e;
+}
+
+double blended_last_frame(std::span<const int> frames, std::span<const double> weights,
+                          int performers, int least) {
+  const size_t first = frames.size() - static_cast<size_t>(performers);
+  double x = 0.0;
+  for (int k = 0; k < performers; ++k) x += weights[first + k] * frames[first + k];
+  return std::max(x, static_cast<double>(least));
+}
+
+int blend_frame_count(double last) {
+  return static_cast<int>(std::floor(last + 1e-9)) + 1;
+}
+
+// --- Setup ---
+
+Result<SynthesisSetup> synthesis_setup(const Analysis& a) {
+  SynthesisSetup s;
+  s.performers = static_cast<int>(a.performers.size());
+  s.reference = a.reference;
+  if (s.performers < 2) return Error{"", 0, "synthesis needs at least two analysed performers"};
+  const bool per_part = a.limbs.size() == kLimbParts.size();
+  std::vector<const TimelineSegmentation*> segs = {&a.body};
+  if (per_part)
+    for (const TimelineSegmentation& l : a.limbs) segs.push_back(&l);
+  for (const TimelineSegmentation* seg : segs) {
+    auto c = correspond(a, *seg);
+    if (!c) return c.error();
+    s.lists.push_back(std::move(c.value()));
+  }
+  const PerformerAnalysis& ref = a.performers[a.reference];
+  s.list_of_joint = joint_lists(ref, per_part);
+  s.joints_of_list.resize(s.lists.size());
+  for (int j = 0; j < ref.motion.joint_count(); ++j)
+    s.joints_of_list[s.list_of_joint[j]].push_back(j);
+  if (Status st = match_joints(a, s); !st) return st.error();
+  if (Status st = check_decompositions(a, s); !st) return st.error();
+  s.translations = !ref.motion.translations.empty();
+  s.shape.performers = s.performers;
+  s.shape.body_segments = s.lists[0].segment_count();
+  for (size_t l = 1; l < s.lists.size(); ++l)
+    s.shape.limb_segments.push_back(s.lists[l].segment_count());
+  return s;
+}
+
+Result<RatioShape> ratio_shape(const Analysis& analysis) {
+  auto s = synthesis_setup(analysis);
+  if (!s) return s.error();
+  return s->shape;
+}
+
+// --- Synthesiser ---
+
+namespace {
+
+// A segment with at least this many (frame, joint) outputs is evaluated on two threads: about
+// 0.25 ms of work at ~110 ns each, several times the cost of starting a thread.
+constexpr long long kParallelEvaluations = 2000;
+
+// True when the machine has a second core (asked once).
+bool parallel_available() {
+  static const bool available = std::thread::hardware_concurrency() >= 2;
+  return available;
+}
+
+// Where to split `joints` so that both parts hold about half the work: a styled joint (a style
+// blend and the output) counts four, an unstyled one (the output only) one. In [1, size).
+size_t balanced_split(const std::vector<int>& joints, const std::vector<std::uint8_t>& styled) {
+  auto cost = [&](int j) { return styled[static_cast<size_t>(j)] != 0 ? 4 : 1; };
+  long long total = 0;
+  for (int j : joints) total += cost(j);
+  long long sum = 0;
+  size_t split = 0;
+  while (split + 1 < joints.size() && 2 * (sum + cost(joints[split])) <= total)
+    sum += cost(joints[split++]);
+  return std::max<size_t>(split, 1);
+}
+
+}  // namespace
+
+Synthesiser::Synthesiser(const Analysis& analysis, SynthesisSetup setup)
+    : analysis_(&analysis), setup_(std::move(setup)) {
+  const Motion& ref = analysis.performers[setup_.reference].motion;
+  motion_.skeleton = ref.skeleton;
+  motion_.frame_time = ref.frame_time;
+  animated_.assign(ref.joint_count(), 0);
+  for (int j = 1; j < ref.joint_count(); ++j)
+    animated_[j] = setup_.translations && ref.skeleton.has_position_channels(j);
+  scratch_.resize(setup_.performers);
+  for (StyleScratch& b : style_scratch_) {
+    b.samples.resize(setup_.performers);
+    b.track.resize(setup_.performers);
+  }
+  const size_t per_joint = static_cast<size_t>(setup_.performers) * ref.joint_count();
+  sources_.resize(per_joint);
+  track_.resize(per_joint);
+  arcs_.resize(ref.joint_count());
+  styled_ = styled_joints(analysis, setup_);
+  for (const PerformerAnalysis& p : analysis.performers) {
+    const Decomposition& d = p.decomposition;
+    const size_t joints = static_cast<size_t>(d.joint_count);
+    std::vector<Vec3>& delta = style_deltas_.emplace_back(d.style.size(), Vec3::Zero());
+    for (size_t i = 0; i + joints < d.style.size(); ++i)
+      delta[i] = quat_log(d.style[i].conjugate() * d.style[i + joints]);
+  }
+}
+
+Result<Synthesiser> Synthesiser::create(const Analysis& analysis, const BlendRatios& ratios) {
+  auto setup = synthesis_setup(analysis);
+  if (!setup) return setup.error();
+  if (std::string p = validate_ratios(ratios, setup->shape); !p.empty()) return Error{"", 0, p};
+  Synthesiser s(analysis, std::move(setup.value()));
+  s.ratios_ = ratios;
+  s.frames_ = s.blended_frames(ratios);
+  s.resize_frames(blend_frame_count(s.frames_[0].back()));
+  s.keys_.resize(s.motion_.joint_count());
+  for (size_t l = 0; l < s.setup_.lists.size(); ++l) {
+    const int boundaries = s.setup_.lists[l].boundary_count();
+    for (int j : s.setup_.joints_of_list[l]) s.keys_[j].resize(boundaries);
+    for (int b = 0; b < boundaries; ++b) s.blend_keys(static_cast<int>(l), b);
+  }
+  for (size_t l = 0; l < s.setup_.lists.size(); ++l)
+    for (int seg = 0; seg < s.setup_.lists[l].segment_count(); ++seg)
+      s.evaluate_segment(static_cast<int>(l), seg, true);
+  s.work_.resized = true;
+  return s;
+}
+
+std::vector<std::vector<double>> Synthesiser::blended_frames(const BlendRatios& r) const {
+  const int k = setup_.performers;
+  double least = 0.0;
+  for (const CorrespondingBoundaries& c : setup_.lists) {
+    const std::vector<double> minimum = minimum_segment_lengths(c.frames, k);
+    least = std::max(least, std::accumulate(minimum.begin(), minimum.end(), 0.0));
+  }
+  const double last =
+      blended_last_frame(setup_.lists[0].frames, r.body.stop_time, k, static_cast<int>(least));
+  std::vector<std::vector<double>> out;
+  for (size_t l = 0; l < setup_.lists.size(); ++l)
+    out.push_back(blend_boundary_frames(setup_.lists[l].frames,
+                                        list_ratios(r, static_cast<int>(l)).stop_time, k, last));
+  return out;
+}
+
+Status Synthesiser::update(const BlendRatios& ratios) {
+  if (std::string p = validate_ratios(ratios, setup_.shape); !p.empty()) return Error{"", 0, p};
+  work_ = {};
+  const BlendRatios old = std::move(ratios_);
+  ratios_ = ratios;
+  const std::vector<std::vector<double>> old_frames = std::move(frames_);
+  frames_ = blended_frames(ratios);
+  const int frame_count = blend_frame_count(frames_[0].back());
+  if (frame_count != motion_.frame_count) {
+    resize_frames(frame_count);
+    work_.resized = true;
+  }
+  const bool gain_changed = old.style_gain != ratios.style_gain;
+  const int k = setup_.performers;
+  for (size_t l = 0; l < setup_.lists.size(); ++l) {
+    const int list = static_cast<int>(l);
+    const ListRatios& before = list_ratios(old, list);
+    const ListRatios& now = list_ratios(ratios_, list);
+    const int boundaries = setup_.lists[l].boundary_count();
+    std::vector<char> pose(boundaries), moved(boundaries);
+    for (int b = 0; b < boundaries; ++b) {
+      pose[b] = !std::ranges::equal(entry_weights(before.stop_pose, b, k),
+                                    entry_weights(now.stop_pose, b, k));
+      moved[b] = old_frames[l][b] != frames_[l][b];
+      if (pose[b] || moved[b]) blend_keys(list, b);
+    }
+    for (int s = 0; s + 1 < boundaries; ++s) {
+      const bool style =
+          gain_changed || moved[s] || moved[s + 1] ||
+          !std::ranges::equal(entry_weights(before.style, s, k), entry_weights(now.style, s, k));
+      if (style || pose[s] || pose[s + 1]) evaluate_segment(list, s, style);
+    }
+  }
+  return Ok{};
+}
+
+void Synthesiser::resize_frames(int frame_count) {
+  const size_t n = static_cast<size_t>(frame_count) * motion_.joint_count();
+  motion_.frame_count = frame_count;
+  motion_.rotations.resize(n, Quat::Identity());
+  motion_.root_positions.resize(frame_count, Vec3::Zero());
+  if (setup_.translations) motion_.translations.resize(n, Vec3::Zero());
+  style_.resize(n, Quat::Identity());
+  translation_style_.resize(n, Vec3::Zero());
+}
+
+void Synthesiser::blend_keys(int list, int b) {
+  const int k_count = setup_.performers;
+  const int joints = motion_.joint_count();
+  const CorrespondingBoundaries& c = setup_.lists[list];
+  const std::span<const double> w = entry_weights(list_ratios(ratios_, list).stop_pose, b, k_count);
+  std::vector<Quat> tilts(k_count);
+  for (int j : setup_.joints_of_list[list]) {
+    BoundaryKey out;
+    out.frame = frames_[list][b];
+    out.translation = Vec3::Zero();
+    for (int k = 0; k < k_count; ++k) {
+      const size_t kj = static_cast<size_t>(k) * joints + j;
+      const Decomposition& d = analysis_->performers[k].decomposition;
+      const BoundaryKey& key =
+          d.keys[setup_.performer_joint[kj]][c.key_index[static_cast<size_t>(b) * k_count + k]];
+      scratch_[k] = key.rotation;
+      tilts[k] = key.tilt;
+      out.heading += w[k] * (key.heading + setup_.heading_offset[kj]);
+      out.translation += w[k] * key.translation;
+    }
+    if (setup_.heading_joint[j]) {
+      out.tilt = blend_rotations(tilts, w);
+      out.rotation = join_heading({out.heading, out.tilt});
+    } else {
+      out.rotation = out.tilt = blend_rotations(scratch_, w);
+    }
+    keys_[j][b] = out;
+  }
+}
+
+Synthesiser::Arc Synthesiser::make_arc(const Quat& a, const Quat& b) {
+  Arc arc{a, quat_same_hemisphere(b, a), 0.0, 0.0};
+  arc.theta = std::acos(std::min(1.0, quat_dot(arc.a, arc.b)));
+  arc.sin_theta = std::sin(arc.theta);
+  return arc;
+}
+
+Quat Synthesiser::arc_at(const Arc& arc, double t) {
+  if (arc.theta < 1e-6) return Quat(arc.a.coeffs() * (1.0 - t) + arc.b.coeffs() * t).normalized();
+  const double wa = std::sin((1.0 - t) * arc.theta) / arc.sin_theta;
+  const double wb = std::sin(t * arc.theta) / arc.sin_theta;
+  return Quat(arc.a.coeffs() * wa + arc.b.coeffs() * wb).normalized();
+}
+
+void Synthesiser::evaluate_segment(int list, int s, bool style) {
+  const std::vector<double>& e = frames_[list];
+  const int segments = static_cast<int>(e.size()) - 1;
+  const int t0 = s == 0 ? 0 : static_cast<int>(std::ceil(e[s]));
+  const int t1 = s + 1 == segments ? motion_.frame_count : static_cast<int>(std::ceil(e[s + 1]));
+  const std::vector<int>& joints = setup_.joints_of_list[list];
+  for (int j : joints) {
+    arcs_[j] = make_arc(keys_[j][s].rotation, keys_[j][s + 1].rotation);
+    if (style) start_styles(list, s, j);
+  }
+  const long long n = static_cast<long long>(t1 - t0) * static_cast<long long>(joints.size());
+  const std::span<const int> all(joints);
+  const size_t split = n >= kParallelEvaluations && parallel_available() && joints.size() >= 2
+                           ? balanced_split(joints, styled_)
+                           : joints.size();
+  bool done = false;
+  if (split < joints.size()) {
+    try {
+      std::thread other(
+          [&] { evaluate_joints(list, s, style, t0, t1, all.subspan(split), style_scratch_[1]); });
+      evaluate_joints(list, s, style, t0, t1, all.first(split), style_scratch_[0]);
+      other.join();
+      done = true;
+    } catch (const std::system_error&) {  // no thread could be started: the one thread does all
+    }
+  }
+  if (!done) evaluate_joints(list, s, style, t0, t1, all, style_scratch_[0]);
+  work_.evaluated += n;
+  if (style) work_.styles_blended += n;
+}
+
+void Synthesiser::evaluate_joints(int list, int s, bool style, int t0, int t1,
+                                  std::span<const int> joints, StyleScratch& scratch) {
+  // Frame by frame, joints inner: the frames x joints arrays are read and written in order.
+  for (int t = t0; t < t1; ++t)
+    for (int j : joints) {
+      if (style) evaluate_style(list, s, t, j, scratch);
+      evaluate_output(s, t, j);
+    }
+}
+
+void Synthesiser::start_styles(int list, int s, int j) {
+  const int k_count = setup_.performers;
+  const int joints = motion_.joint_count();
+  const CorrespondingBoundaries& c = setup_.lists[list];
+  const double length = frames_[list][s + 1] - frames_[list][s];
+  for (int k = 0; k < k_count; ++k) {
+    const Decomposition& d = analysis_->performers[k].decomposition;
+    const size_t kj = static_cast<size_t>(k) * joints + j;
+    const int pj = setup_.performer_joint[kj];
+    Source& src = sources_[kj];
+    src.f0 = c.frames[static_cast<size_t>(s) * k_count + k];
+    src.f1 = c.frames[static_cast<size_t>(s + 1) * k_count + k];
+    src.scale = length > 0.0 ? (src.f1 - src.f0) / length : 0.0;
+    src.style = d.style.data() + pj;
+    src.delta = style_deltas_[k].data() + pj;
+    src.stride = d.joint_count;
+    src.translation = nullptr;
+    if (pj == 0) {
+      src.translation = d.root_style.data();
+      src.translation_stride = 1;
+    } else if (!d.translation_style.empty()) {
+      src.translation = d.translation_style.data() + pj;
+      src.translation_stride = d.joint_count;
+    }
+    track_[kj] = Quat::Identity();
+  }
+}
+
+Synthesiser::StyleSample Synthesiser::sample_style(const Source& src, double dt) const {
+  const double x =
+      std::clamp(src.f0 + dt * src.scale, static_cast<double>(src.f0), static_cast<double>(src.f1));
+  int i0 = static_cast<int>(std::floor(x));
+  double a = x - i0;
+  if (i0 >= src.f1) {
+    i0 = src.f1;
+    a = 0.0;
+  }
+  const size_t at = static_cast<size_t>(i0);
+  StyleSample out{src.style[at * src.stride], Vec3::Zero()};
+  if (src.translation != nullptr) out.translation = src.translation[at * src.translation_stride];
+  if (a == 0.0) return out;
+  // slerp_shortest(style[i0], style[i0 + 1], a) = style[i0] * exp(a * delta[i0]).
+  out.rotation = out.rotation * exp_vector(a * src.delta[at * src.stride]);
+  if (src.translation != nullptr)
+    out.translation =
+        (1.0 - a) * out.translation + a * src.translation[(at + 1) * src.translation_stride];
+  return out;
+}
+
+void Synthesiser::evaluate_style(int list, int s, int t, int j, StyleScratch& scratch) {
+  const int k_count = setup_.performers;
+  const size_t joints = static_cast<size_t>(motion_.joint_count());
+  const size_t i = t * joints + j;
+  const double gain = ratios_.style_gain;
+  if (gain == 0.0 || !styled_[j]) {
+    style_[i] = Quat::Identity();
+    translation_style_[i] = Vec3::Zero();
+    return;
+  }
+  const std::span<const double> w = entry_weights(list_ratios(ratios_, list).style, s, k_count);
+  const double dt = t - frames_[list][s];
+  Vec3 translation = Vec3::Zero();
+  for (int k = 0; k < k_count; ++k) {
+    const StyleSample sample = sample_style(sources_[k * joints + j], dt);
+    scratch.samples[k] = sample.rotation;
+    translation += w[k] * sample.translation;
+  }
+  // track_ holds performer-major state; gather this joint's K entries.
+  for (int k = 0; k < k_count; ++k) scratch.track[k] = track_[k * joints + j];
+  const Quat blended = blend_rotations_tracked(scratch.samples, w, scratch.track);
+  for (int k = 0; k < k_count; ++k) track_[k * joints + j] = scratch.track[k];
+  if (gain == 1.0) {
+    style_[i] = blended;
+    translation_style_[i] = translation;
+  } else {
+    style_[i] = quat_slerp_shortest(Quat::Identity(), blended, gain);
+    translation_style_[i] = gain * translation;
+  }
+}
+
+void Synthesiser::evaluate_output(int s, int t, int j) {
+  const size_t i = static_cast<size_t>(t) * motion_.joint_count() + j;
+  const BoundaryKey& a = keys_[j][s];
+  const BoundaryKey& b = keys_[j][s + 1];
+  // A zero-length segment (see minimum_segment_lengths()) holds a frame only at the very end,
+  // where both its keys are the same performer's key.
+  const double u =
+      b.frame > a.frame ? std::clamp(segment_parameter(t, a.frame, b.frame), 0.0, 1.0) : 1.0;
+  const Quat basic =
+      setup_.heading_joint[j] ? basic_key_rotation(a, b, u, true) : arc_at(arcs_[j], u);
+  motion_.rotations[i] = (basic * style_[i]).normalized();
+  const Vec3 translation =
+      basic_translation(a.translation, b.translation, u) + translation_style_[i];
+  if (j == 0)
+    motion_.root_positions[t] = translation;
+  else if (setup_.translations)
+    motion_.translations[i] = animated_[j] ? translation : motion_.skeleton.offsets[j];
+}
+
+Result<Motion> synthesise(const Analysis& analysis, const BlendRatios& ratios) {
+  auto s = Synthesiser::create(analysis, ratios);
+  if (!s) return s.error();
+  return s->motion();
+}
+
+}  // namespace kosei

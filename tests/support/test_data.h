@@ -1,0 +1,61 @@
+// Access to the real motion capture in ../shared/data for tests. The product never reads it.
+// A missing file is a skip on a developer machine and a failure in CI (CI=true).
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/demo/demo.h"
+#include "core/model/motion.h"
+
+namespace kosei::testing {
+
+// Absolute path of `relative` inside the shared data folder.
+std::string shared_data(const std::string& relative);
+// Every *.bvh file below the shared data folder, sorted by path.
+std::vector<std::string> shared_bvh_files();
+// True when CI=true in the environment.
+bool in_ci();
+// A fresh empty temporary directory for one test (removed by the OS eventually, not by us).
+std::filesystem::path temp_dir(const std::string& tag);
+
+// BVH channel layouts used by hand-built test skeletons: three rotations (CMU order) and
+// six channels (positions, then rotations).
+extern const std::vector<Channel> kRotationChannels;
+extern const std::vector<Channel> kAllChannels;
+
+// The default demo pair, generated once per test process.
+const std::array<DemoPerformer, 2>& cached_demo_pair();
+
+// The largest vertical extent of the joints over all frames (a simple height for tolerances).
+double vertical_extent(const Motion& motion);
+
+// The result of running kosei-cli.
+struct CliRun {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+// Runs kosei-cli (the build's KOSEI_CLI_PATH) with `args`, already shell-quoted where needed.
+CliRun run_cli(const std::string& args);
+// `s` in single quotes, for a shell command line (paths here contain no quotes).
+std::string quoted(const std::string& s);
+inline std::string quoted(const std::filesystem::path& p) {
+  return quoted(p.string());
+}
+
+}  // namespace kosei::testing
+
+// Skips (developer machine) or fails (CI) the current test when `path` does not exist.
+#define KOSEI_REQUIRE_FILE(path)                                                    \
+  do {                                                                              \
+    if (!std::filesystem::exists(path)) {                                           \
+      if (::kosei::testing::in_ci()) FAIL() << "missing test data file " << (path); \
+      GTEST_SKIP() << "missing test data file " << (path);                          \
+    }                                                                               \
+  } while (0)

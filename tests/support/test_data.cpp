@@ -9,6 +9,8 @@
 #include <fstream>
 #include <random>
 
+#include "core/formats/bvh.h"
+
 namespace kosei::testing {
 
 std::string shared_data(const std::string& relative) {
@@ -81,6 +83,53 @@ CliRun run_cli(const std::string& args) {
 
 std::string quoted(const std::string& s) {
   return "'" + s + "'";
+}
+
+Motion load_shared_bvh(const std::string& relative) {
+  Result<Motion> m = load_bvh(shared_data(relative));
+  EXPECT_TRUE(m.ok()) << (m.ok() ? "" : m.error().what());
+  return m.ok() ? std::move(*m) : Motion{};
+}
+
+void write_text_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::vector<std::string> small_bvh_lines() {
+  return {
+      "HIERARCHY",                                                                 // 1
+      "ROOT Hips",                                                                 // 2
+      "{",                                                                         // 3
+      "\tOFFSET 0 0 0",                                                            // 4
+      "\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation",  // 5
+      "\tJOINT Chest",                                                             // 6
+      "\t{",                                                                       // 7
+      "\t\tOFFSET 0 10 0",                                                         // 8
+      "\t\tCHANNELS 3 Zrotation Yrotation Xrotation",                              // 9
+      "\t\tEnd Site",                                                              // 10
+      "\t\t{",                                                                     // 11
+      "\t\t\tOFFSET 0 5 0",                                                        // 12
+      "\t\t}",                                                                     // 13
+      "\t}",                                                                       // 14
+      "}",                                                                         // 15
+      "MOTION",                                                                    // 16
+      "Frames: 2",                                                                 // 17
+      "Frame Time: 0.0333333",                                                     // 18
+      "1 2 3 10 20 30 5 6 7",                                                      // 19
+      "-1 -2 -3 -10 -20 -30 -5 -6 -7",                                             // 20
+  };
+}
+
+std::string join_lines(const std::vector<std::string>& lines, const std::string& eol) {
+  std::string out;
+  for (const auto& l : lines) out += l + eol;
+  return out;
+}
+
+std::string small_bvh_with_line(int line, const std::string& text) {
+  auto l = small_bvh_lines();
+  l[line - 1] = text;
+  return join_lines(l);
 }
 
 }  // namespace kosei::testing

@@ -1,5 +1,6 @@
-// Access to the real motion capture in ../shared/data for tests. The product never reads it.
-// A missing file is a skip on a developer machine and a failure in CI (CI=true).
+// Access to the real motion capture in ../shared/data for tests (the product never reads it), and
+// the small fixtures several tests share. A missing file is a skip on a developer machine and a
+// failure in CI (CI=true).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -22,6 +23,22 @@ std::vector<std::string> shared_bvh_files();
 bool in_ci();
 // A fresh empty temporary directory for one test (removed by the OS eventually, not by us).
 std::filesystem::path temp_dir(const std::string& tag);
+
+// The BVH file shared_data(relative), loaded with load_bvh(); a failed load is a test failure
+// (with the loader's message) and gives an empty Motion.
+Motion load_shared_bvh(const std::string& relative);
+
+// Writes `text` to `path` byte for byte, replacing the file.
+void write_text_file(const std::filesystem::path& path, const std::string& text);
+
+// A small valid BVH file, one entry per line, for tests that change single lines of it (line
+// numbers are 1-based, as in messages): Hips (6 channels) with one child Chest (3 rotations,
+// an End Site), two frames at 30 Hz.
+std::vector<std::string> small_bvh_lines();
+// `lines` joined, each one followed by `eol`.
+std::string join_lines(const std::vector<std::string>& lines, const std::string& eol = "\n");
+// small_bvh_lines() with line `line` (1-based) replaced by `text`, joined with "\n".
+std::string small_bvh_with_line(int line, const std::string& text);
 
 // BVH channel layouts used by hand-built test skeletons: three rotations (CMU order) and
 // six channels (positions, then rotations).

@@ -14,11 +14,9 @@
 namespace kosei {
 namespace {
 
-namespace fs = std::filesystem;
+using testing::write_text_file;
 
-void write(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-}
+namespace fs = std::filesystem;
 
 std::vector<std::string> names(const std::vector<BrowserEntry>& entries) {
   std::vector<std::string> out;
@@ -31,13 +29,13 @@ TEST(FileBrowser, ListsParentThenFoldersThenFilesIgnoringCase) {
   fs::create_directories(dir / "zeta");
   fs::create_directories(dir / "Alpha");
   fs::create_directories(dir / "beta");
-  write(dir / "walk.BVH", "12345");
-  write(dir / "Dance.glb", "");
-  write(dir / "apple.gltf", "{}");
-  write(dir / "session.json", "{}");
-  write(dir / "notes.txt", "left out");
-  write(dir / "model.obj", "left out");
-  write(dir / ".hidden.bvh", "left out");
+  write_text_file(dir / "walk.BVH", "12345");
+  write_text_file(dir / "Dance.glb", "");
+  write_text_file(dir / "apple.gltf", "{}");
+  write_text_file(dir / "session.json", "{}");
+  write_text_file(dir / "notes.txt", "left out");
+  write_text_file(dir / "model.obj", "left out");
+  write_text_file(dir / ".hidden.bvh", "left out");
   fs::create_directories(dir / ".git");
   const auto r = list_folder(dir.string());
   ASSERT_TRUE(r.ok()) << r.error().what();
@@ -61,9 +59,9 @@ TEST(FileBrowser, ListsParentThenFoldersThenFilesIgnoringCase) {
 
 TEST(FileBrowser, NamesDifferingOnlyInCaseHaveAStableOrder) {
   const fs::path dir = testing::temp_dir("file-browser");
-  write(dir / "b.bvh", "");
-  write(dir / "B.bvh", "");
-  write(dir / "a.bvh", "");
+  write_text_file(dir / "b.bvh", "");
+  write_text_file(dir / "B.bvh", "");
+  write_text_file(dir / "a.bvh", "");
   const auto r = list_folder(dir.string());
   ASSERT_TRUE(r.ok()) << r.error().what();
   EXPECT_EQ(names(*r), (std::vector<std::string>{"..", "a.bvh", "B.bvh", "b.bvh"}));
@@ -72,7 +70,7 @@ TEST(FileBrowser, NamesDifferingOnlyInCaseHaveAStableOrder) {
 TEST(FileBrowser, LinksCountAsWhatTheyPointToAndDanglingLinksAreLeftOut) {
   const fs::path dir = testing::temp_dir("file-browser");
   fs::create_directories(dir / "real");
-  write(dir / "real" / "take.bvh", "x");
+  write_text_file(dir / "real" / "take.bvh", "x");
   fs::create_directory_symlink(dir / "real", dir / "linked");
   fs::create_symlink(dir / "real" / "take.bvh", dir / "alias.bvh");
   fs::create_symlink(dir / "missing.bvh", dir / "dangling.bvh");
@@ -101,7 +99,7 @@ TEST(FileBrowser, FolderPathsAreNormalised) {
 
 TEST(FileBrowser, AFileOrAMissingFolderIsAnErrorNamingIt) {
   const fs::path dir = testing::temp_dir("file-browser");
-  write(dir / "take.bvh", "x");
+  write_text_file(dir / "take.bvh", "x");
   const auto file = list_folder((dir / "take.bvh").string());
   ASSERT_FALSE(file.ok());
   EXPECT_EQ(file.error().what(), (dir / "take.bvh").string() + ": not a folder");

@@ -15,11 +15,9 @@
 namespace kosei {
 namespace {
 
-namespace fs = std::filesystem;
+using testing::write_text_file;
 
-void write(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-}
+namespace fs = std::filesystem;
 
 // Points XDG_CONFIG_HOME at `dir` for the life of the object.
 class ConfigHome {
@@ -51,11 +49,11 @@ const BrowserEntry& entry_named(const FileWindowState& files, const std::string&
 // A folder with two motion files, a session and a sub-folder.
 fs::path sample_folder() {
   const fs::path dir = testing::temp_dir("ui-files");
-  write(dir / "a.bvh", "a");
-  write(dir / "b.glb", "b");
-  write(dir / "s.json", "{}");
+  write_text_file(dir / "a.bvh", "a");
+  write_text_file(dir / "b.glb", "b");
+  write_text_file(dir / "s.json", "{}");
   fs::create_directories(dir / "sub");
-  write(dir / "sub" / "c.bvh", "c");
+  write_text_file(dir / "sub" / "c.bvh", "c");
   return dir;
 }
 
@@ -99,7 +97,7 @@ TEST(FileWindow, RefreshKeepsTheSelectedFilesThatStillExist) {
   click_file(files, entry_named(files, "a.bvh"), false);
   click_file(files, entry_named(files, "b.glb"), true);
   fs::remove(dir / "b.glb");
-  write(dir / "new.bvh", "n");
+  write_text_file(dir / "new.bvh", "n");
   enter_folder(files, files.folder);
   EXPECT_EQ(files.selected, std::vector<std::string>{(dir / "a.bvh").string()});
   EXPECT_NO_THROW(entry_named(files, "new.bvh"));
@@ -169,7 +167,7 @@ TEST(FileWindow, NoteOpenedAddsToTheFrontAndSavesTheList) {
 
 TEST(FileWindow, NoteOpenedReportsAListThatCannotBeSaved) {
   const fs::path dir = sample_folder();
-  write(dir / "config", "a file where the folder should be");
+  write_text_file(dir / "config", "a file where the folder should be");
   ConfigHome config(dir / "config");
   FileWindowState files;
   note_opened(files, (dir / "a.bvh").string());

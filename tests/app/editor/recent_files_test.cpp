@@ -16,6 +16,8 @@
 namespace kosei {
 namespace {
 
+using testing::write_text_file;
+
 namespace fs = std::filesystem;
 
 // Sets an environment variable for the life of the object, then restores it.
@@ -43,10 +45,6 @@ class ScopedEnv {
   const char* name_;
   std::optional<std::string> old_;
 };
-
-void write(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-}
 
 TEST(RecentFiles, AddPutsNewestFirstAndMovesDuplicatesToTheFront) {
   RecentFiles r;
@@ -173,7 +171,7 @@ TEST(RecentFiles, AnUnreadableListIsAnErrorNamingIt) {
 
 TEST(RecentFiles, SaveFailsNamingTheFolderWhenItCannotBeCreated) {
   const fs::path dir = testing::temp_dir("recent-files");
-  write(dir / "file", "not a folder");
+  write_text_file(dir / "file", "not a folder");
   RecentFiles r;
   r.add("/a.bvh");
   const Status s = save_recent_files(r, (dir / "file" / "kosei" / "recent.txt").string());
@@ -183,7 +181,7 @@ TEST(RecentFiles, SaveFailsNamingTheFolderWhenItCannotBeCreated) {
 
 TEST(RecentFiles, ExistsIsTrueOnlyForExistingFiles) {
   const fs::path dir = testing::temp_dir("recent-files");
-  write(dir / "here.bvh", "HIERARCHY\n");
+  write_text_file(dir / "here.bvh", "HIERARCHY\n");
   fs::create_symlink(dir / "here.bvh", dir / "link.bvh");
   EXPECT_TRUE(recent_file_exists((dir / "here.bvh").string()));
   EXPECT_TRUE(recent_file_exists((dir / "link.bvh").string()));

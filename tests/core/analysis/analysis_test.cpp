@@ -14,6 +14,8 @@
 namespace kosei {
 namespace {
 
+using testing::load_shared_bvh;
+
 constexpr int kLeftHand = static_cast<int>(BodyPart::LeftHand);
 
 struct Score {
@@ -48,12 +50,6 @@ Score match_boundaries(const std::vector<int>& found, const std::vector<int>& tr
 std::vector<NamedMotion> demo_inputs(const DemoOptions& o = {}) {
   auto pair = generate_demo_pair(o);
   return {{pair[0].name, pair[0].motion}, {pair[1].name, pair[1].motion}};
-}
-
-Motion load(const std::string& relative) {
-  auto m = load_bvh(testing::shared_data(relative));
-  EXPECT_TRUE(m.ok()) << m.error().what();
-  return m.ok() ? std::move(m.value()) : Motion{};
 }
 
 // `m` time-warped: output frame f shows the input at time warp(f / (F-1)) * duration.
@@ -131,7 +127,7 @@ TEST(Analysis, IdenticalInputsGiveTheDiagonalPath) {
 TEST(Analysis, RecoversAKnownTimeWarpOfRealCapture) {
   const std::string path = testing::shared_data("cmu-salsa/60_10_scaled.bvh");
   KOSEI_REQUIRE_FILE(path);
-  const Motion m = load("cmu-salsa/60_10_scaled.bvh");
+  const Motion m = load_shared_bvh("cmu-salsa/60_10_scaled.bvh");
   const Motion warped = time_warped(m, smooth_warp);
   AnalysisOptions o;
   o.effectors = {kLimbParts.begin(), kLimbParts.end()};
@@ -237,8 +233,9 @@ TEST(Analysis, SalsaPairWithTheFollowerMirroredReconstructsExactly) {
   KOSEI_REQUIRE_FILE(b);
   AnalysisOptions o;
   o.mirrored = {1};
-  auto r = analyze(
-      {{a, load("cmu-salsa/60_10_scaled.bvh")}, {b, load("cmu-salsa/61_10_scaled.bvh")}}, o);
+  auto r = analyze({{a, load_shared_bvh("cmu-salsa/60_10_scaled.bvh")},
+                    {b, load_shared_bvh("cmu-salsa/61_10_scaled.bvh")}},
+                   o);
   ASSERT_TRUE(r.ok()) << r.error().what();
   EXPECT_TRUE(r->performers[1].mirrored);
   // About a dozen movements in 10 s, far fewer than the speed minima.

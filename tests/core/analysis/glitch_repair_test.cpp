@@ -22,14 +22,10 @@
 namespace kosei {
 namespace {
 
+using testing::load_shared_bvh;
+
 constexpr BodyPart kFour[] = {BodyPart::LeftHand, BodyPart::RightHand, BodyPart::LeftFoot,
                               BodyPart::RightFoot};
-
-Motion load(const std::string& relative) {
-  Result<Motion> m = load_bvh(testing::shared_data(relative));
-  EXPECT_TRUE(m.ok()) << m.error().what();
-  return m.ok() ? *m : Motion{};
-}
 
 // The largest step |p(f) - p(f-1)| of `track` over frames first..last.
 double largest_step(const std::vector<Vec3>& track, int first, int last) {
@@ -107,7 +103,7 @@ TEST(GlitchRepair, ARunAtTheEndIsHeldAndAnAllGlitchTrackIsLeftAlone) {
 TEST(GlitchRepair, OneEffectorsRepairDoesNotDependOnTheOthersAskedFor) {
   const std::string path = testing::shared_data("cmu-salsa/60_10_scaled.bvh");
   KOSEI_REQUIRE_FILE(path);
-  const Motion m = load("cmu-salsa/60_10_scaled.bvh");
+  const Motion m = load_shared_bvh("cmu-salsa/60_10_scaled.bvh");
   const BodyMap map = find_body_map(m.skeleton);
   const EffectorVelocities all = effector_velocities(m, map, kFour);
   for (int e = 0; e < 4; ++e) {
@@ -135,7 +131,7 @@ Motion freeze_left_arm_outside(const Motion& m, const BodyMap& map, int first, i
 TEST(GlitchRepair, AFrozenArmKeepsItsOneRealExcerpt) {
   const std::string file = "bandai-styles/wave-both-hands/dataset-2_wave-both-hands_normal_020.bvh";
   KOSEI_REQUIRE_FILE(testing::shared_data(file));
-  const Motion m = load(file);
+  const Motion m = load_shared_bvh(file);
   const BodyMap map = find_body_map(m.skeleton);
   // Frames 79-87 (30 fps) are one wave stroke of the left hand, from one stop to the next (8 cm
   // in 8 frames): the left arm moves in 4% of the frames, the rest of the body as captured.
@@ -159,7 +155,7 @@ TEST(GlitchRepair, AFrozenArmKeepsItsOneRealExcerpt) {
 TEST(GlitchRepair, SalsaLeadGlitchesAndStartupTransientsAreRepaired) {
   const std::string path = testing::shared_data("cmu-salsa/60_10_scaled.bvh");
   KOSEI_REQUIRE_FILE(path);
-  const Motion m = load("cmu-salsa/60_10_scaled.bvh");
+  const Motion m = load_shared_bvh("cmu-salsa/60_10_scaled.bvh");
   const BodyMap map = find_body_map(m.skeleton);
   // The start-up transient (hands 18 cm per frame), the root's glitch around 305-320 (the
   // heading jumps by -24, -15, -35 degrees at 315-317, the root turns by 57 degrees at 317) and
@@ -215,7 +211,7 @@ bool near_intervals(const std::vector<FrameInterval>& intervals, double factor, 
 TEST(GlitchRepair, ASlowedCopyRepairsTheSameTimes) {
   const std::string path = testing::shared_data("cmu-salsa/60_10_scaled.bvh");
   KOSEI_REQUIRE_FILE(path);
-  const Motion m = load("cmu-salsa/60_10_scaled.bvh");
+  const Motion m = load_shared_bvh("cmu-salsa/60_10_scaled.bvh");
   const BodyMap map = find_body_map(m.skeleton);
   const EffectorVelocities v = effector_velocities(m, map, kFour);
   ASSERT_GT(v.repaired_frames, 0);
@@ -269,8 +265,9 @@ TEST(GlitchRepair, TheSalsaAnalysisWarnsOfTheLeadsGlitches) {
   KOSEI_REQUIRE_FILE(b);
   AnalysisOptions o;
   o.mirrored = {1};
-  auto r = analyze(
-      {{a, load("cmu-salsa/60_10_scaled.bvh")}, {b, load("cmu-salsa/61_10_scaled.bvh")}}, o);
+  auto r = analyze({{a, load_shared_bvh("cmu-salsa/60_10_scaled.bvh")},
+                    {b, load_shared_bvh("cmu-salsa/61_10_scaled.bvh")}},
+                   o);
   ASSERT_TRUE(r.ok()) << r.error().what();
   const std::vector<std::string> expected = {
       a + ": repaired 38 capture-glitch frames (frames 0-4, 304-320, 351-366)",

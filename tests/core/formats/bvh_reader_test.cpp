@@ -12,56 +12,24 @@
 namespace kosei {
 namespace {
 
-// A small valid file; tests change single lines of it (line numbers are 1-based, as in messages).
-std::vector<std::string> base_lines() {
-  return {
-      "HIERARCHY",                                                                 // 1
-      "ROOT Hips",                                                                 // 2
-      "{",                                                                         // 3
-      "\tOFFSET 0 0 0",                                                            // 4
-      "\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation",  // 5
-      "\tJOINT Chest",                                                             // 6
-      "\t{",                                                                       // 7
-      "\t\tOFFSET 0 10 0",                                                         // 8
-      "\t\tCHANNELS 3 Zrotation Yrotation Xrotation",                              // 9
-      "\t\tEnd Site",                                                              // 10
-      "\t\t{",                                                                     // 11
-      "\t\t\tOFFSET 0 5 0",                                                        // 12
-      "\t\t}",                                                                     // 13
-      "\t}",                                                                       // 14
-      "}",                                                                         // 15
-      "MOTION",                                                                    // 16
-      "Frames: 2",                                                                 // 17
-      "Frame Time: 0.0333333",                                                     // 18
-      "1 2 3 10 20 30 5 6 7",                                                      // 19
-      "-1 -2 -3 -10 -20 -30 -5 -6 -7",                                             // 20
-  };
-}
+using testing::join_lines;
+using testing::small_bvh_lines;
+using testing::small_bvh_with_line;
 
-std::string join(const std::vector<std::string>& lines, const std::string& eol = "\n") {
-  std::string out;
-  for (const auto& l : lines) out += l + eol;
-  return out;
-}
-std::string replace_line(int line, const std::string& text) {
-  auto l = base_lines();
-  l[line - 1] = text;
-  return join(l);
-}
 std::string erase_line(int line) {
-  auto l = base_lines();
+  auto l = small_bvh_lines();
   l.erase(l.begin() + (line - 1));
-  return join(l);
+  return join_lines(l);
 }
 std::string insert_before(int line, const std::string& text) {
-  auto l = base_lines();
+  auto l = small_bvh_lines();
   l.insert(l.begin() + (line - 1), text);
-  return join(l);
+  return join_lines(l);
 }
 std::string first_lines(int count) {
-  auto l = base_lines();
+  auto l = small_bvh_lines();
   l.resize(count);
-  return join(l);
+  return join_lines(l);
 }
 
 // The error message of parsing `text` as "bad.bvh", or "<ok>".
@@ -71,7 +39,7 @@ std::string error_of(std::string_view text) {
 }
 
 TEST(BvhReader, ParsesHierarchyChannelsAndValues) {
-  const auto r = parse_bvh_text(join(base_lines()), "ok.bvh");
+  const auto r = parse_bvh_text(join_lines(small_bvh_lines()), "ok.bvh");
   ASSERT_TRUE(r.ok()) << r.error().what();
   const BvhFile& f = *r;
   ASSERT_EQ(f.skeleton.joint_count(), 2);
@@ -95,8 +63,8 @@ TEST(BvhReader, ParsesHierarchyChannelsAndValues) {
 }
 
 TEST(BvhReader, BomCrlfAndTabsParseLikeThePlainFile) {
-  const std::string text = "\xEF\xBB\xBF" + join(base_lines(), "\r\n");
-  const auto plain = parse_bvh_text(join(base_lines()), "ok.bvh");
+  const std::string text = "\xEF\xBB\xBF" + join_lines(small_bvh_lines(), "\r\n");
+  const auto plain = parse_bvh_text(join_lines(small_bvh_lines()), "ok.bvh");
   const auto r = parse_bvh_text(text, "crlf.bvh");
   ASSERT_TRUE(r.ok()) << r.error().what();
   EXPECT_EQ(r->skeleton.names, plain->skeleton.names);
@@ -106,21 +74,21 @@ TEST(BvhReader, BomCrlfAndTabsParseLikeThePlainFile) {
 }
 
 TEST(BvhReader, CrlfAndLoneCrCountLinesCorrectly) {
-  auto l = base_lines();
+  auto l = small_bvh_lines();
   l[19] = "1 2 3";
-  EXPECT_EQ(error_of("\xEF\xBB\xBF" + join(l, "\r\n")),
+  EXPECT_EQ(error_of("\xEF\xBB\xBF" + join_lines(l, "\r\n")),
             "bad.bvh:20: frame 2 has 3 numbers, expected 9");
-  EXPECT_EQ(error_of(join(l, "\r")), "bad.bvh:20: frame 2 has 3 numbers, expected 9");
-  EXPECT_TRUE(parse_bvh_text(join(base_lines(), "\r"), "cr.bvh").ok());
+  EXPECT_EQ(error_of(join_lines(l, "\r")), "bad.bvh:20: frame 2 has 3 numbers, expected 9");
+  EXPECT_TRUE(parse_bvh_text(join_lines(small_bvh_lines(), "\r"), "cr.bvh").ok());
 }
 
 TEST(BvhReader, AcceptsScientificNotationSignsAndBlankLines) {
-  auto l = base_lines();
+  auto l = small_bvh_lines();
   l[18] = "  1e-3\t+2.5E+01 -0.0 1E2 .5 -.25 5. 6 7  ";
   l.insert(l.begin() + 19, "   ");
   l.push_back("");
   l.push_back("\t");
-  const auto r = parse_bvh_text(join(l), "sci.bvh");
+  const auto r = parse_bvh_text(join_lines(l), "sci.bvh");
   ASSERT_TRUE(r.ok()) << r.error().what();
   EXPECT_EQ(r->values[0], 1e-3);
   EXPECT_EQ(r->values[1], 25.0);
@@ -189,29 +157,30 @@ TEST(BvhReaderErrors, EmptyFileWhitespaceAndBomOnly) {
 TEST(BvhReaderErrors, StartAndRoot) {
   EXPECT_EQ(error_of("HIERARCH\n"),
             "bad.bvh:1: expected HIERARCHY at the start of the file, found 'HIERARCH'");
-  EXPECT_EQ(error_of(replace_line(2, "JOINT Hips")),
+  EXPECT_EQ(error_of(small_bvh_with_line(2, "JOINT Hips")),
             "bad.bvh:2: expected ROOT after HIERARCHY, found 'JOINT'");
   EXPECT_EQ(error_of("HIERARCHY\n"), "bad.bvh:1: expected ROOT after HIERARCHY, found end of file");
-  EXPECT_EQ(error_of(replace_line(2, "ROOT")), "bad.bvh:2: expected a joint name after ROOT");
+  EXPECT_EQ(error_of(small_bvh_with_line(2, "ROOT")),
+            "bad.bvh:2: expected a joint name after ROOT");
   EXPECT_EQ(error_of(insert_before(16, "ROOT Other")), "bad.bvh:16: more than one ROOT");
-  EXPECT_EQ(error_of(replace_line(6, "\tROOT Chest")),
+  EXPECT_EQ(error_of(small_bvh_with_line(6, "\tROOT Chest")),
             "bad.bvh:6: ROOT inside joint 'Hips' (one ROOT only)");
 }
 
 TEST(BvhReaderErrors, Offset) {
-  EXPECT_EQ(error_of(replace_line(8, "\t\tOFFSET 0 10")),
+  EXPECT_EQ(error_of(small_bvh_with_line(8, "\t\tOFFSET 0 10")),
             "bad.bvh:8: expected 3 numbers after OFFSET, found 2");
-  EXPECT_EQ(error_of(replace_line(8, "\t\tOFFSET 0 10 0 4")),
+  EXPECT_EQ(error_of(small_bvh_with_line(8, "\t\tOFFSET 0 10 0 4")),
             "bad.bvh:8: expected 3 numbers after OFFSET, found 4");
-  EXPECT_EQ(error_of(replace_line(8, "\t\tOFFSET")),
+  EXPECT_EQ(error_of(small_bvh_with_line(8, "\t\tOFFSET")),
             "bad.bvh:8: expected 3 numbers after OFFSET, found 0");
-  EXPECT_EQ(error_of(replace_line(8, "\t\tOFFSET 0 abc 0")),
+  EXPECT_EQ(error_of(small_bvh_with_line(8, "\t\tOFFSET 0 abc 0")),
             "bad.bvh:8: expected a number after OFFSET, found 'abc'");
-  EXPECT_EQ(error_of(replace_line(8, "\t\tOFFSET 0 nan 0")),
+  EXPECT_EQ(error_of(small_bvh_with_line(8, "\t\tOFFSET 0 nan 0")),
             "bad.bvh:8: expected a number after OFFSET, found 'nan'");
-  EXPECT_EQ(error_of(replace_line(8, "\t\tOFFSET 0 inf 0")),
+  EXPECT_EQ(error_of(small_bvh_with_line(8, "\t\tOFFSET 0 inf 0")),
             "bad.bvh:8: expected a number after OFFSET, found 'inf'");
-  EXPECT_EQ(error_of(replace_line(12, "\t\t\tOFFSET 0 5")),
+  EXPECT_EQ(error_of(small_bvh_with_line(12, "\t\t\tOFFSET 0 5")),
             "bad.bvh:12: expected 3 numbers after OFFSET, found 2");
   EXPECT_EQ(error_of(erase_line(8)), "bad.bvh:6: joint 'Chest' has no OFFSET");
   EXPECT_EQ(error_of(erase_line(12)), "bad.bvh:10: End Site of 'Chest' has no OFFSET");
@@ -220,38 +189,40 @@ TEST(BvhReaderErrors, Offset) {
 }
 
 TEST(BvhReaderErrors, Channels) {
-  EXPECT_EQ(error_of(replace_line(9, "\t\tCHANNELS 3 Zrotation Yrotation")),
+  EXPECT_EQ(error_of(small_bvh_with_line(9, "\t\tCHANNELS 3 Zrotation Yrotation")),
             "bad.bvh:9: CHANNELS declares 3 channels but lists 2");
-  EXPECT_EQ(error_of(replace_line(9, "\t\tCHANNELS 2 Zrotation Yrotation Xrotation")),
+  EXPECT_EQ(error_of(small_bvh_with_line(9, "\t\tCHANNELS 2 Zrotation Yrotation Xrotation")),
             "bad.bvh:9: CHANNELS declares 2 channels but lists 3");
-  EXPECT_EQ(error_of(replace_line(9, "\t\tCHANNELS 3 Zrotation Wrotation Xrotation")),
+  EXPECT_EQ(error_of(small_bvh_with_line(9, "\t\tCHANNELS 3 Zrotation Wrotation Xrotation")),
             "bad.bvh:9: unknown channel 'Wrotation'");
-  EXPECT_EQ(error_of(replace_line(9, "\t\tCHANNELS 3 Zrotation Yrotation Zrotation")),
+  EXPECT_EQ(error_of(small_bvh_with_line(9, "\t\tCHANNELS 3 Zrotation Yrotation Zrotation")),
             "bad.bvh:9: channel 'Zrotation' is listed twice");
-  EXPECT_EQ(error_of(replace_line(9, "\t\tCHANNELS 7 Zrotation Yrotation Xrotation")),
+  EXPECT_EQ(error_of(small_bvh_with_line(9, "\t\tCHANNELS 7 Zrotation Yrotation Xrotation")),
             "bad.bvh:9: expected a channel count from 0 to 6 after CHANNELS, found '7'");
-  EXPECT_EQ(error_of(replace_line(9, "\t\tCHANNELS -1")),
+  EXPECT_EQ(error_of(small_bvh_with_line(9, "\t\tCHANNELS -1")),
             "bad.bvh:9: expected a channel count from 0 to 6 after CHANNELS, found '-1'");
-  EXPECT_EQ(error_of(replace_line(9, "\t\tCHANNELS three Zrotation")),
+  EXPECT_EQ(error_of(small_bvh_with_line(9, "\t\tCHANNELS three Zrotation")),
             "bad.bvh:9: expected a channel count from 0 to 6 after CHANNELS, found 'three'");
-  EXPECT_EQ(error_of(replace_line(9, "\t\tCHANNELS")),
+  EXPECT_EQ(error_of(small_bvh_with_line(9, "\t\tCHANNELS")),
             "bad.bvh:9: expected a channel count from 0 to 6 after CHANNELS, found end of line");
   EXPECT_EQ(error_of(insert_before(10, "\t\tCHANNELS 1 Xposition")),
             "bad.bvh:10: second CHANNELS in joint 'Chest'");
-  auto l = base_lines();
+  auto l = small_bvh_lines();
   l[4] = "\tCHANNELS 0";
   l[8] = "\t\tCHANNELS 0";
-  EXPECT_EQ(error_of(join(l)), "bad.bvh:15: no joint has channels; there is nothing to animate");
+  EXPECT_EQ(error_of(join_lines(l)),
+            "bad.bvh:15: no joint has channels; there is nothing to animate");
 }
 
 TEST(BvhReaderErrors, JointsAndEndSites) {
-  EXPECT_EQ(error_of(replace_line(6, "\tJOINT Hips")),
+  EXPECT_EQ(error_of(small_bvh_with_line(6, "\tJOINT Hips")),
             "bad.bvh:6: joint name 'Hips' is used twice (first on line 2)");
-  EXPECT_EQ(error_of(replace_line(6, "\tJOINT")), "bad.bvh:6: expected a joint name after JOINT");
+  EXPECT_EQ(error_of(small_bvh_with_line(6, "\tJOINT")),
+            "bad.bvh:6: expected a joint name after JOINT");
   EXPECT_EQ(error_of(erase_line(7)), "bad.bvh:7: expected '{' after JOINT, found 'OFFSET'");
-  EXPECT_EQ(error_of(replace_line(10, "\t\tEnd Sight")),
+  EXPECT_EQ(error_of(small_bvh_with_line(10, "\t\tEnd Sight")),
             "bad.bvh:10: expected 'Site' after 'End', found 'Sight'");
-  EXPECT_EQ(error_of(replace_line(11, "\t\t(")),
+  EXPECT_EQ(error_of(small_bvh_with_line(11, "\t\t(")),
             "bad.bvh:11: expected '{' after End Site, found '('");
   EXPECT_EQ(error_of(insert_before(12, "\t\t\tCHANNELS 3 Zrotation Yrotation Xrotation")),
             "bad.bvh:12: unexpected 'CHANNELS' in End Site of 'Chest'");
@@ -272,92 +243,93 @@ TEST(BvhReaderErrors, UnbalancedBraces) {
             "bad.bvh:12: missing '}' for End Site of 'Chest' opened on line 10");
   EXPECT_EQ(error_of(insert_before(16, "}")),
             "bad.bvh:16: expected MOTION after the hierarchy, found '}'");
-  EXPECT_EQ(error_of(replace_line(7, "\t}")), "bad.bvh:7: expected '{' after JOINT, found '}'");
+  EXPECT_EQ(error_of(small_bvh_with_line(7, "\t}")),
+            "bad.bvh:7: expected '{' after JOINT, found '}'");
 }
 
 // ---- Malformed input: motion header and frames -----------------------------------------------
 
 TEST(BvhReaderErrors, MissingMotionSection) {
   EXPECT_EQ(error_of(first_lines(15)), "bad.bvh:15: missing MOTION section");
-  EXPECT_EQ(error_of(replace_line(16, "MOTIONS")),
+  EXPECT_EQ(error_of(small_bvh_with_line(16, "MOTIONS")),
             "bad.bvh:16: expected MOTION after the hierarchy, found 'MOTIONS'");
   EXPECT_EQ(error_of(first_lines(16)),
             "bad.bvh:16: expected 'Frames:' after MOTION, found end of file");
 }
 
 TEST(BvhReaderErrors, FrameCount) {
-  EXPECT_EQ(error_of(replace_line(17, "Frame Time: 0.03")),
+  EXPECT_EQ(error_of(small_bvh_with_line(17, "Frame Time: 0.03")),
             "bad.bvh:17: expected 'Frames:' after MOTION, found 'Frame'");
   const std::string expected =
       "bad.bvh:17: expected a frame count from 1 to 2147483647 after 'Frames:', found ";
-  EXPECT_EQ(error_of(replace_line(17, "Frames: -1")), expected + "'-1'");
-  EXPECT_EQ(error_of(replace_line(17, "Frames: 0")), expected + "'0'");
-  EXPECT_EQ(error_of(replace_line(17, "Frames: 1.5")), expected + "'1.5'");
-  EXPECT_EQ(error_of(replace_line(17, "Frames: 2147483648")), expected + "'2147483648'");
-  EXPECT_EQ(error_of(replace_line(17, "Frames: 99999999999999999999999")),
+  EXPECT_EQ(error_of(small_bvh_with_line(17, "Frames: -1")), expected + "'-1'");
+  EXPECT_EQ(error_of(small_bvh_with_line(17, "Frames: 0")), expected + "'0'");
+  EXPECT_EQ(error_of(small_bvh_with_line(17, "Frames: 1.5")), expected + "'1.5'");
+  EXPECT_EQ(error_of(small_bvh_with_line(17, "Frames: 2147483648")), expected + "'2147483648'");
+  EXPECT_EQ(error_of(small_bvh_with_line(17, "Frames: 99999999999999999999999")),
             expected + "'99999999999999999999999'");
-  EXPECT_EQ(error_of(replace_line(17, "Frames:")), expected + "end of line");
+  EXPECT_EQ(error_of(small_bvh_with_line(17, "Frames:")), expected + "end of line");
 }
 
 TEST(BvhReaderErrors, FrameTime) {
   EXPECT_EQ(error_of(erase_line(18)), "bad.bvh:18: expected 'Frame Time:' after 'Frames:'");
-  EXPECT_EQ(error_of(replace_line(18, "Frame Rate: 30")),
+  EXPECT_EQ(error_of(small_bvh_with_line(18, "Frame Rate: 30")),
             "bad.bvh:18: expected 'Frame Time:' after 'Frames:'");
   const std::string expected =
       "bad.bvh:18: expected a positive frame time after 'Frame Time:', found ";
-  EXPECT_EQ(error_of(replace_line(18, "Frame Time: 0")), expected + "'0'");
-  EXPECT_EQ(error_of(replace_line(18, "Frame Time: -0.1")), expected + "'-0.1'");
-  EXPECT_EQ(error_of(replace_line(18, "Frame Time: nan")), expected + "'nan'");
-  EXPECT_EQ(error_of(replace_line(18, "Frame Time: inf")), expected + "'inf'");
-  EXPECT_EQ(error_of(replace_line(18, "Frame Time:")), expected + "end of line");
-  EXPECT_EQ(error_of(replace_line(18, "Frame Time: 0.03 0.04")),
+  EXPECT_EQ(error_of(small_bvh_with_line(18, "Frame Time: 0")), expected + "'0'");
+  EXPECT_EQ(error_of(small_bvh_with_line(18, "Frame Time: -0.1")), expected + "'-0.1'");
+  EXPECT_EQ(error_of(small_bvh_with_line(18, "Frame Time: nan")), expected + "'nan'");
+  EXPECT_EQ(error_of(small_bvh_with_line(18, "Frame Time: inf")), expected + "'inf'");
+  EXPECT_EQ(error_of(small_bvh_with_line(18, "Frame Time:")), expected + "end of line");
+  EXPECT_EQ(error_of(small_bvh_with_line(18, "Frame Time: 0.03 0.04")),
             "bad.bvh:18: unexpected '0.04' after the frame time");
 }
 
 TEST(BvhReaderErrors, NumbersPerFrameLine) {
-  EXPECT_EQ(error_of(replace_line(20, "1 2 3 4 5 6 7 8")),
+  EXPECT_EQ(error_of(small_bvh_with_line(20, "1 2 3 4 5 6 7 8")),
             "bad.bvh:20: frame 2 has 8 numbers, expected 9");
-  EXPECT_EQ(error_of(replace_line(19, "1 2 3 4 5 6 7 8 9 10")),
+  EXPECT_EQ(error_of(small_bvh_with_line(19, "1 2 3 4 5 6 7 8 9 10")),
             "bad.bvh:19: frame 1 has 10 numbers, expected 9");
-  EXPECT_EQ(error_of(replace_line(19, "1 2 3 4 5 6 7 8 9 10 x")),
+  EXPECT_EQ(error_of(small_bvh_with_line(19, "1 2 3 4 5 6 7 8 9 10 x")),
             "bad.bvh:19: frame 1 has 11 numbers, expected 9");
   // A wrapped frame is two short lines, not one frame.
-  EXPECT_EQ(error_of(replace_line(20, "1 2 3 4\n5 6 7 8 9")),
+  EXPECT_EQ(error_of(small_bvh_with_line(20, "1 2 3 4\n5 6 7 8 9")),
             "bad.bvh:20: frame 2 has 4 numbers, expected 9");
 }
 
 TEST(BvhReaderErrors, BadValuesInFrames) {
-  EXPECT_EQ(error_of(replace_line(19, "1 2 3 nan 5 6 7 8 9")),
+  EXPECT_EQ(error_of(small_bvh_with_line(19, "1 2 3 nan 5 6 7 8 9")),
             "bad.bvh:19: non-finite value 'nan'");
-  EXPECT_EQ(error_of(replace_line(19, "1 2 3 4 -inf 6 7 8 9")),
+  EXPECT_EQ(error_of(small_bvh_with_line(19, "1 2 3 4 -inf 6 7 8 9")),
             "bad.bvh:19: non-finite value '-inf'");
-  EXPECT_EQ(error_of(replace_line(20, "1 2 3 4 5 infinity 7 8 9")),
+  EXPECT_EQ(error_of(small_bvh_with_line(20, "1 2 3 4 5 infinity 7 8 9")),
             "bad.bvh:20: non-finite value 'infinity'");
-  EXPECT_EQ(error_of(replace_line(19, "1 2 3 4 5 1e999 7 8 9")),
+  EXPECT_EQ(error_of(small_bvh_with_line(19, "1 2 3 4 5 1e999 7 8 9")),
             "bad.bvh:19: value out of range '1e999'");
-  EXPECT_EQ(error_of(replace_line(19, "1 2 3 4 5 1.0x 7 8 9")),
+  EXPECT_EQ(error_of(small_bvh_with_line(19, "1 2 3 4 5 1.0x 7 8 9")),
             "bad.bvh:19: expected a number, found '1.0x'");
-  EXPECT_EQ(error_of(replace_line(19, "1 2 3 4 5 6,5 7 8 9")),
+  EXPECT_EQ(error_of(small_bvh_with_line(19, "1 2 3 4 5 6,5 7 8 9")),
             "bad.bvh:19: expected a number, found '6,5'");
-  EXPECT_EQ(error_of(replace_line(19, "1 2 3 4 5 +-6 7 8 9")),
+  EXPECT_EQ(error_of(small_bvh_with_line(19, "1 2 3 4 5 +-6 7 8 9")),
             "bad.bvh:19: expected a number, found '+-6'");
-  EXPECT_EQ(error_of(replace_line(19, "1 2 3 4 5 - 7 8 9")),
+  EXPECT_EQ(error_of(small_bvh_with_line(19, "1 2 3 4 5 - 7 8 9")),
             "bad.bvh:19: expected a number, found '-'");
-  EXPECT_EQ(error_of(replace_line(20, std::string("1 2 3 \x01\x02\xff 5 6 7 8 9"))),
+  EXPECT_EQ(error_of(small_bvh_with_line(20, std::string("1 2 3 \x01\x02\xff 5 6 7 8 9"))),
             "bad.bvh:20: expected a number, found '\\x01\\x02\\xff'");
 }
 
 TEST(BvhReaderErrors, FewerOrMoreFramesThanDeclared) {
-  EXPECT_EQ(error_of(replace_line(17, "Frames: 3")),
+  EXPECT_EQ(error_of(small_bvh_with_line(17, "Frames: 3")),
             "bad.bvh:17: 'Frames:' declares 3 frames, but the file has 2");
   EXPECT_EQ(error_of(first_lines(18)),
             "bad.bvh:17: 'Frames:' declares 2 frames, but the file has 0");
-  EXPECT_EQ(error_of(replace_line(17, "Frames: 1")),
+  EXPECT_EQ(error_of(small_bvh_with_line(17, "Frames: 1")),
             "bad.bvh:20: more frames than the 1 declared by 'Frames:'");
-  auto l = base_lines();
+  auto l = small_bvh_lines();
   l.push_back("");
   l.push_back("1 2 3 4 5 6 7 8 9");
-  EXPECT_EQ(error_of(join(l)), "bad.bvh:22: more frames than the 2 declared by 'Frames:'");
+  EXPECT_EQ(error_of(join_lines(l)), "bad.bvh:22: more frames than the 2 declared by 'Frames:'");
 }
 
 #if !defined(__SANITIZE_ADDRESS__)  // AddressSanitizer needs more address space than it uses
@@ -381,7 +353,7 @@ TEST(BvhReaderErrors, FewerOrMoreFramesThanDeclared) {
 // reserving memory for the claim (2e9 x 9 doubles would be 144 GB). The child process runs with
 // its address space limited to what it uses now plus 512 MB, so a large reservation throws.
 TEST(BvhReaderErrors, HugeDeclaredFrameCountFailsFastWithoutAllocating) {
-  const std::string text = replace_line(17, "Frames: 2000000000");
+  const std::string text = small_bvh_with_line(17, "Frames: 2000000000");
   const auto start = std::chrono::steady_clock::now();
   EXPECT_EQ(error_of(text), "bad.bvh:17: 'Frames:' declares 2000000000 frames, but the file has 2");
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
@@ -412,7 +384,7 @@ TEST(BvhReaderErrors, BinaryGarbageIsRejected) {
 // Every prefix and many single-byte corruptions of a valid file give a result or an error with a
 // line inside the file; none crashes or hangs.
 TEST(BvhReaderErrors, TruncatedAndCorruptedFilesNeverCrash) {
-  const std::string good = join(base_lines());
+  const std::string good = join_lines(small_bvh_lines());
   for (size_t n = 0; n < good.size(); ++n) {
     const auto r = parse_bvh_text(std::string_view(good).substr(0, n), "cut.bvh");
     if (r.ok()) continue;
@@ -482,7 +454,7 @@ Eigen::Matrix3d rz(double d) {
 }
 
 TEST(BvhMotion, ComposesRotationsInEachJointsChannelOrder) {
-  const auto m = parse_bvh(join(base_lines()), "ok.bvh");
+  const auto m = parse_bvh(join_lines(small_bvh_lines()), "ok.bvh");
   ASSERT_TRUE(m.ok()) << m.error().what();
   EXPECT_EQ(validate_motion(*m), "");
   // Root: Zrotation 10, Xrotation 20, Yrotation 30. Chest: Zrotation 5, Yrotation 6, Xrotation 7.
@@ -497,13 +469,13 @@ TEST(BvhMotion, ComposesRotationsInEachJointsChannelOrder) {
 }
 
 TEST(BvhMotion, PositionChannelsReplaceOnlyTheirOffsetComponents) {
-  auto l = base_lines();
+  auto l = small_bvh_lines();
   l[3] = "\tOFFSET 7 8 9";
   l[4] = "\tCHANNELS 4 Yposition Zrotation Xrotation Yrotation";
   l[8] = "\t\tCHANNELS 5 Zposition Xposition Zrotation Yrotation Xrotation";
   l[18] = "100 0 0 0 -50 60 1 2 3";
   l[19] = "200 0 0 0 -70 80 1 2 3";
-  const auto m = parse_bvh(join(l), "pos.bvh");
+  const auto m = parse_bvh(join_lines(l), "pos.bvh");
   ASSERT_TRUE(m.ok()) << m.error().what();
   EXPECT_EQ(m->root_positions[0], Vec3(7, 100, 9));
   EXPECT_EQ(m->root_positions[1], Vec3(7, 200, 9));
@@ -515,7 +487,7 @@ TEST(BvhMotion, PositionChannelsReplaceOnlyTheirOffsetComponents) {
 }
 
 TEST(BvhMotion, RejectsInconsistentHandBuiltFiles) {
-  BvhFile f = *parse_bvh_text(join(base_lines()), "ok.bvh");
+  BvhFile f = *parse_bvh_text(join_lines(small_bvh_lines()), "ok.bvh");
   BvhFile short_values = f;
   short_values.values.pop_back();
   EXPECT_EQ(motion_from_bvh(short_values, "x.bvh").error().what(),
@@ -542,7 +514,7 @@ TEST(BvhMotion, LoadBvhNamesThePathOnErrors) {
   EXPECT_EQ(load_bvh(missing).error().what(),
             missing + ": cannot open file: No such file or directory");
   const std::string bad = (dir / "bad.bvh").string();
-  std::ofstream(bad) << replace_line(8, "\t\tOFFSET 0 10");
+  std::ofstream(bad) << small_bvh_with_line(8, "\t\tOFFSET 0 10");
   EXPECT_EQ(load_bvh(bad).error().what(), bad + ":8: expected 3 numbers after OFFSET, found 2");
 }
 

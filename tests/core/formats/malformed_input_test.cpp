@@ -22,6 +22,10 @@
 namespace kosei {
 namespace {
 
+using testing::join_lines;
+using testing::small_bvh_lines;
+using testing::small_bvh_with_line;
+
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
@@ -84,42 +88,6 @@ void expect_fails_in_bounded_memory(const std::string& path) {
 
 // ---- BVH --------------------------------------------------------------------------------------
 
-// A small valid BVH file, one entry per line (line numbers are 1-based, as in messages).
-std::vector<std::string> bvh_lines() {
-  return {
-      "HIERARCHY",                                                                 // 1
-      "ROOT Hips",                                                                 // 2
-      "{",                                                                         // 3
-      "\tOFFSET 0 0 0",                                                            // 4
-      "\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation",  // 5
-      "\tJOINT Chest",                                                             // 6
-      "\t{",                                                                       // 7
-      "\t\tOFFSET 0 10 0",                                                         // 8
-      "\t\tCHANNELS 3 Zrotation Yrotation Xrotation",                              // 9
-      "\t\tEnd Site",                                                              // 10
-      "\t\t{",                                                                     // 11
-      "\t\t\tOFFSET 0 5 0",                                                        // 12
-      "\t\t}",                                                                     // 13
-      "\t}",                                                                       // 14
-      "}",                                                                         // 15
-      "MOTION",                                                                    // 16
-      "Frames: 2",                                                                 // 17
-      "Frame Time: 0.0333333",                                                     // 18
-      "1 2 3 10 20 30 5 6 7",                                                      // 19
-      "-1 -2 -3 -10 -20 -30 -5 -6 -7",                                             // 20
-  };
-}
-
-std::string joined(const std::vector<std::string>& lines) {
-  std::string out;
-  for (const auto& l : lines) out += l + "\n";
-  return out;
-}
-std::string bvh_with(int line, const std::string& text) {
-  auto l = bvh_lines();
-  l[line - 1] = text;
-  return joined(l);
-}
 
 struct BvhCase {
   const char* what;
@@ -134,7 +102,7 @@ std::string deeply_nested(int depth) {
 }
 
 TEST(MalformedBvh, EveryCaseNamesTheFileAndLineAndFailsFast) {
-  const std::string text = joined(bvh_lines());
+  const std::string text = join_lines(small_bvh_lines());
   std::string garbage(4096, '\0');
   std::mt19937 rng(5);
   for (char& c : garbage) c = static_cast<char>(rng());
@@ -149,28 +117,29 @@ TEST(MalformedBvh, EveryCaseNamesTheFileAndLineAndFailsFast) {
        "PATH:20: frame 2 has 5 numbers, expected 9"},
       {"truncated after a frame", text.substr(0, text.find("-1 -2")),
        "PATH:17: 'Frames:' declares 2 frames, but the file has 1"},
-      {"CHANNELS 7", bvh_with(9, "\t\tCHANNELS 7 Zrotation Yrotation Xrotation"),
+      {"CHANNELS 7", small_bvh_with_line(9, "\t\tCHANNELS 7 Zrotation Yrotation Xrotation"),
        "PATH:9: expected a channel count from 0 to 6 after CHANNELS, found '7'"},
-      {"fewer values than channels", bvh_with(20, "1 2 3 4 5 6 7 8"),
+      {"fewer values than channels", small_bvh_with_line(20, "1 2 3 4 5 6 7 8"),
        "PATH:20: frame 2 has 8 numbers, expected 9"},
-      {"more values than channels", bvh_with(19, "1 2 3 4 5 6 7 8 9 10"),
+      {"more values than channels", small_bvh_with_line(19, "1 2 3 4 5 6 7 8 9 10"),
        "PATH:19: frame 1 has 10 numbers, expected 9"},
-      {"a word in a frame", bvh_with(19, "1 2 3 4 five 6 7 8 9"),
+      {"a word in a frame", small_bvh_with_line(19, "1 2 3 4 five 6 7 8 9"),
        "PATH:19: expected a number, found 'five'"},
-      {"a word in OFFSET", bvh_with(8, "\t\tOFFSET 0 ten 0"),
+      {"a word in OFFSET", small_bvh_with_line(8, "\t\tOFFSET 0 ten 0"),
        "PATH:8: expected a number after OFFSET, found 'ten'"},
-      {"NaN in a frame", bvh_with(20, "1 2 3 4 5 NaN 7 8 9"), "PATH:20: non-finite value 'NaN'"},
-      {"infinity in a frame", bvh_with(19, "1 2 3 4 5 6 7 8 -inf"),
+      {"NaN in a frame", small_bvh_with_line(20, "1 2 3 4 5 NaN 7 8 9"),
+       "PATH:20: non-finite value 'NaN'"},
+      {"infinity in a frame", small_bvh_with_line(19, "1 2 3 4 5 6 7 8 -inf"),
        "PATH:19: non-finite value '-inf'"},
-      {"overflow in a frame", bvh_with(19, "1e400 2 3 4 5 6 7 8 9"),
+      {"overflow in a frame", small_bvh_with_line(19, "1e400 2 3 4 5 6 7 8 9"),
        "PATH:19: value out of range '1e400'"},
-      {"NaN in OFFSET", bvh_with(4, "\tOFFSET nan 0 0"),
+      {"NaN in OFFSET", small_bvh_with_line(4, "\tOFFSET nan 0 0"),
        "PATH:4: expected a number after OFFSET, found 'nan'"},
-      {"infinity in OFFSET", bvh_with(12, "\t\t\tOFFSET 0 INF 0"),
+      {"infinity in OFFSET", small_bvh_with_line(12, "\t\t\tOFFSET 0 INF 0"),
        "PATH:12: expected a number after OFFSET, found 'INF'"},
-      {"huge declared frame count", bvh_with(17, "Frames: 2147483647"),
+      {"huge declared frame count", small_bvh_with_line(17, "Frames: 2147483647"),
        "PATH:17: 'Frames:' declares 2147483647 frames, but the file has 2"},
-      {"frame count beyond int", bvh_with(17, "Frames: 1e12"),
+      {"frame count beyond int", small_bvh_with_line(17, "Frames: 1e12"),
        "PATH:17: expected a frame count from 1 to 2147483647 after 'Frames:', found '1e12'"},
       {"absurd nesting depth", deeply_nested(100000),
        "PATH:" + std::to_string(6 + 3 * 1023) + ": joints are nested more than 1024 levels deep"},
@@ -186,7 +155,8 @@ TEST(MalformedBvh, EveryCaseNamesTheFileAndLineAndFailsFast) {
 }
 
 TEST(MalformedBvh, AHugeDeclaredFrameCountFailsInBoundedMemory) {
-  expect_fails_in_bounded_memory(write_file("huge.bvh", bvh_with(17, "Frames: 2147483647")));
+  expect_fails_in_bounded_memory(
+      write_file("huge.bvh", small_bvh_with_line(17, "Frames: 2147483647")));
 }
 
 // ---- glTF -------------------------------------------------------------------------------------
@@ -347,7 +317,7 @@ TEST(MalformedCli, InfoOnABadFileExitsNonZeroWithTheMessageOnStderr) {
   GltfDoc nan_rotation;
   nan_rotation.rotations[5] = std::numeric_limits<float>::quiet_NaN();
   const std::vector<Bad> bad = {
-      {"nan.bvh", bvh_with(20, "1 2 3 4 5 NaN 7 8 9"), ":20: non-finite value 'NaN'"},
+      {"nan.bvh", small_bvh_with_line(20, "1 2 3 4 5 NaN 7 8 9"), ":20: non-finite value 'NaN'"},
       {"empty.bvh", "", ":1: file is empty"},
       {"deep.bvh", deeply_nested(5000), ":" + std::to_string(6 + 3 * 1023) + ": joints are nested"},
       {"empty.glb", "", ": file is empty"},

@@ -12,15 +12,11 @@
 namespace kosei {
 namespace {
 
+using testing::load_shared_bvh;
+
 const std::vector<Channel>& kRot = testing::kRotationChannels;
 const std::vector<Channel>& kAll = testing::kAllChannels;
 const auto& demo_pair = testing::cached_demo_pair;
-
-Motion load(const std::string& relative) {
-  Result<Motion> m = load_bvh(testing::shared_data(relative));
-  EXPECT_TRUE(m.ok()) << (m.ok() ? "" : m.error().what());
-  return m.ok() ? *m : Motion{};
-}
 
 bool is_below(const Skeleton& s, int ancestor, int j) {
   for (int k = j; k >= 0; k = s.parents[k])
@@ -95,7 +91,7 @@ TEST(LinkNormalisation, OwnSkeletonIsTheIdentity) {
 TEST(LinkNormalisation, BandaiOwnSkeletonIsTheIdentity) {
   const std::string path = testing::shared_data("bandai-styles/dataset-2_walk_normal_001.bvh");
   KOSEI_REQUIRE_FILE(path);
-  const Motion m = load("bandai-styles/dataset-2_walk_normal_001.bvh");
+  const Motion m = load_shared_bvh("bandai-styles/dataset-2_walk_normal_001.bvh");
   ASSERT_FALSE(m.translations.empty());
   const BodyMap map = find_body_map(m.skeleton);
   Result<Motion> same = normalise_link_lengths(m, map, m.skeleton, map);
@@ -254,8 +250,8 @@ TEST(LinkNormalisation, Salsa61To60) {
   const std::string follow = testing::shared_data("cmu-salsa/61_10_scaled.bvh");
   KOSEI_REQUIRE_FILE(lead);
   KOSEI_REQUIRE_FILE(follow);
-  const Motion a = load("cmu-salsa/60_10_scaled.bvh");
-  const Motion b = load("cmu-salsa/61_10_scaled.bvh");
+  const Motion a = load_shared_bvh("cmu-salsa/60_10_scaled.bvh");
+  const Motion b = load_shared_bvh("cmu-salsa/61_10_scaled.bvh");
   const BodyMap map_a = find_body_map(a.skeleton), map_b = find_body_map(b.skeleton);
   Result<Motion> n = normalise_link_lengths(b, map_b, a.skeleton, map_a);
   ASSERT_TRUE(n.ok()) << n.error().what();

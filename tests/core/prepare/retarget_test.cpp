@@ -20,14 +20,10 @@
 namespace kosei {
 namespace {
 
+using testing::load_shared_bvh;
+
 constexpr const char* kWalk = "bandai-styles/dataset-2_walk_normal_001.bvh";
 constexpr const char* kSalsa = "cmu-salsa/60_10_scaled.bvh";
-
-Motion load(const std::string& relative) {
-  Result<Motion> m = load_bvh(testing::shared_data(relative));
-  EXPECT_TRUE(m.ok()) << (m.ok() ? "" : m.error().what());
-  return m.ok() ? *m : Motion{};
-}
 
 const Motion& demo_a() {
   return testing::cached_demo_pair()[0].motion;
@@ -100,7 +96,7 @@ void expect_reference_layout(const Motion& out, const Motion& source, const Skel
 
 TEST(Retarget, BandaiWalkOnTheDemoSkeletonKeepsEveryMatchedBoneDirection) {
   KOSEI_REQUIRE_FILE(testing::shared_data(kWalk));
-  const Motion walk = load(kWalk);
+  const Motion walk = load_shared_bvh(kWalk);
   const Motion out = retargeted(walk, demo_a().skeleton);
   expect_reference_layout(out, walk, demo_a().skeleton);
   int bones = 0;
@@ -112,7 +108,7 @@ TEST(Retarget, BandaiWalkOnTheDemoSkeletonKeepsEveryMatchedBoneDirection) {
 TEST(Retarget, SalsaOnTheBandaiSkeletonKeepsEveryMatchedBoneDirection) {
   KOSEI_REQUIRE_FILE(testing::shared_data(kWalk));
   KOSEI_REQUIRE_FILE(testing::shared_data(kSalsa));
-  const Motion walk = load(kWalk), salsa = load(kSalsa);
+  const Motion walk = load_shared_bvh(kWalk), salsa = load_shared_bvh(kSalsa);
   const Motion out = retargeted(salsa, walk.skeleton);
   expect_reference_layout(out, salsa, walk.skeleton);
   int bones = 0;
@@ -123,7 +119,7 @@ TEST(Retarget, SalsaOnTheBandaiSkeletonKeepsEveryMatchedBoneDirection) {
 TEST(Retarget, HandsAndFeetRelativeToTheWaistFollowTheSourceInLegLengths) {
   KOSEI_REQUIRE_FILE(testing::shared_data(kWalk));
   KOSEI_REQUIRE_FILE(testing::shared_data(kSalsa));
-  const Motion walk = load(kWalk), salsa = load(kSalsa);
+  const Motion walk = load_shared_bvh(kWalk), salsa = load_shared_bvh(kSalsa);
   // What analysis reads: the effectors relative to the waist, in leg lengths. The skeletons'
   // proportions differ (arm to leg, spine to leg, where the waist joint sits above the hip
   // sockets), so they agree to about a tenth of a leg (at most 0.12 measured); wrong bones or a
@@ -136,7 +132,7 @@ TEST(Retarget, HandsAndFeetRelativeToTheWaistFollowTheSourceInLegLengths) {
 TEST(Retarget, OntoItsOwnSkeletonGivesTheMotionBack) {
   KOSEI_REQUIRE_FILE(testing::shared_data(kWalk));
   KOSEI_REQUIRE_FILE(testing::shared_data(kSalsa));
-  for (const Motion& m : {load(kWalk), load(kSalsa), demo_a()}) {
+  for (const Motion& m : {load_shared_bvh(kWalk), load_shared_bvh(kSalsa), demo_a()}) {
     SCOPED_TRACE(m.skeleton.names[0]);
     const BodyMap map = find_body_map(m.skeleton);
     auto c = correspond_joints(m.skeleton, map, m.skeleton, map);
@@ -207,7 +203,7 @@ void analyse_and_blend(const NamedMotion& a, const NamedMotion& b) {
 
 TEST(RetargetAnalysis, BandaiWalkAndCmuDemoPerformerAnalyseAndBlendInBothOrders) {
   KOSEI_REQUIRE_FILE(testing::shared_data(kWalk));
-  const NamedMotion walk{kWalk, load(kWalk)};
+  const NamedMotion walk{kWalk, load_shared_bvh(kWalk)};
   const NamedMotion demo{"performer-a", demo_a()};
   analyse_and_blend(walk, demo);
   analyse_and_blend(demo, walk);
@@ -216,8 +212,8 @@ TEST(RetargetAnalysis, BandaiWalkAndCmuDemoPerformerAnalyseAndBlendInBothOrders)
 TEST(RetargetAnalysis, SalsaAndBandaiWalkAnalyseAndBlendInBothOrders) {
   KOSEI_REQUIRE_FILE(testing::shared_data(kWalk));
   KOSEI_REQUIRE_FILE(testing::shared_data(kSalsa));
-  const NamedMotion walk{kWalk, load(kWalk)};
-  const NamedMotion salsa{kSalsa, load(kSalsa)};
+  const NamedMotion walk{kWalk, load_shared_bvh(kWalk)};
+  const NamedMotion salsa{kSalsa, load_shared_bvh(kSalsa)};
   analyse_and_blend(walk, salsa);
   analyse_and_blend(salsa, walk);
 }

@@ -20,7 +20,8 @@ if(KOSEI_BUILD_VIEWER)
   # The editor's logic without a window (blend editing, scripts, files): tests/app/<layer>/
   # mirrors app/<layer>/.
   file(GLOB_RECURSE KOSEI_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
-  add_executable(kosei_app_tests ${KOSEI_APP_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_data.cpp)
+  add_executable(kosei_app_tests ${KOSEI_APP_TESTS}
+                                 ${CMAKE_CURRENT_SOURCE_DIR}/support/test_data.cpp)
   target_link_libraries(kosei_app_tests PRIVATE kosei_app GTest::gtest GTest::gtest_main)
   target_compile_definitions(kosei_app_tests PRIVATE
     KOSEI_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"

@@ -1,6 +1,6 @@
-# kosei_app_editor: the window-free model: state, blend editor, analysis runner, playback, performers,
-# commands, autosave, recent files, the file window's state, options, the script runner. No ImGui,
-# no GL (render/camera.h only, glm math).
+# kosei_app_editor: the window-free model: state, blend editor, analysis runner, playback,
+# performers, commands, autosave, recent files, the file window's state, options, the script runner.
+# No ImGui, no GL (render/camera.h only, glm math).
 kosei_app_layer(editor
   SOURCES
     analysis_runner.cpp app_commands.cpp autosave.cpp blend_editor.cpp figures.cpp file_browser.cpp

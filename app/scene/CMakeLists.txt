@@ -1,5 +1,5 @@
-# kosei_app_scene: the 3D view: where figures stand, camera gestures, contact markers, drawing a frame with
-# render/. No ImGui.
+# kosei_app_scene: the 3D view: where figures stand, camera gestures, contact markers, drawing a
+# frame with render/. No ImGui.
 kosei_app_layer(scene
   SOURCES
     camera_control.cpp figure_contacts.cpp frame.cpp layout.cpp view.cpp

@@ -1,4 +1,5 @@
-# kosei_app_ui: the Dear ImGui context and panels: timeline, blend sliders, graphs, files, help, notices.
+# kosei_app_ui: the Dear ImGui context and panels: timeline, blend sliders, graphs, files, help,
+# notices.
 kosei_app_layer(ui
   SOURCES
     analysis_options.cpp blend.cpp files.cpp graph_panel.cpp help.cpp notices.cpp panels.cpp

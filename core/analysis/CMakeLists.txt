@@ -1,5 +1,5 @@
-# kosei_core_analysis: the paper's section 4.2: effector velocities, DTW, the Gaussian mixture, curve peaks,
-# segmentation and its confidence, decomposition, time warps, analyze().
+# kosei_core_analysis: the paper's section 4.2: effector velocities, DTW, the Gaussian mixture,
+# curve peaks, segmentation and its confidence, decomposition, time warps, analyze().
 kosei_core_layer(analysis
   SOURCES
     analysis.cpp boundary_confidence.cpp curve_peaks.cpp decomposition.cpp dtw.cpp

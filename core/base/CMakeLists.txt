@@ -1,5 +1,6 @@
-# kosei_core_base: math and its conventions, results and errors, file access, units, Euler angles, minimum-jerk
-# curves, two-bone IK, huge pages, the deterministic random generator. Depends on Eigen only.
+# kosei_core_base: math and its conventions, results and errors, file access, units, Euler angles,
+# minimum-jerk curves, two-bone IK, huge pages, the deterministic random generator. Depends on Eigen
+# only.
 kosei_core_layer(base
   SOURCES
     euler.cpp file_io.cpp huge_pages.cpp length_unit.cpp two_bone_ik.cpp

@@ -1,4 +1,5 @@
-# kosei_core_contacts: ground contacts, their metrics, foot clean-up of the blend and its incremental form.
+# kosei_core_contacts: ground contacts, their metrics, foot clean-up of the blend and its
+# incremental form.
 kosei_core_layer(contacts
   SOURCES
     blend_cleanup.cpp blend_contacts.cpp contact_metrics.cpp foot_cleanup.cpp ground_contact.cpp

@@ -1,4 +1,5 @@
-# kosei_core_demo: the built-in demo pair: skeleton, choreography, timeline, performers, leg IK, noise.
+# kosei_core_demo: the built-in demo pair: skeleton, choreography, timeline, performers, leg IK,
+# noise.
 kosei_core_layer(demo
   SOURCES
     choreography.cpp demo.cpp leg_ik.cpp noise.cpp performer.cpp skeleton.cpp synthesis.cpp

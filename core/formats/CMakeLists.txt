@@ -1,5 +1,5 @@
-# kosei_core_formats: BVH and glTF/GLB reading and writing, load_motion()/save_motion(). TinyGLTF is private to
-# this layer.
+# kosei_core_formats: BVH and glTF/GLB reading and writing, load_motion()/save_motion(). TinyGLTF is
+# private to this layer.
 kosei_core_layer(formats
   SOURCES
     bvh_motion.cpp bvh_reader.cpp bvh_writer.cpp gltf_export.cpp gltf_import.cpp motion_io.cpp

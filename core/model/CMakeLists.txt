@@ -1,4 +1,5 @@
-# kosei_core_model: the motion model: skeleton, joint names, body map, motion, time base, height, body mesh.
+# kosei_core_model: the motion model: skeleton, joint names, body map, motion, time base, height,
+# body mesh.
 kosei_core_layer(model
   SOURCES
     body_map.cpp body_mesh.cpp joint_names.cpp motion.cpp motion_height.cpp skeleton.cpp

@@ -1,5 +1,5 @@
-# kosei_core_prepare: preparing motions for the analysis: mirroring, link normalisation, retargeting, floor
-# alignment.
+# kosei_core_prepare: preparing motions for the analysis: mirroring, link normalisation,
+# retargeting, floor alignment.
 kosei_core_layer(prepare
   SOURCES
     floor_alignment.cpp link_normalisation.cpp mirror.cpp retarget.cpp

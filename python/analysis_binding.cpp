@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "core/analysis.h"
-#include "core/analysis_json.h"
+#include "core/analysis/analysis.h"
+#include "core/session/analysis_json.h"
 #include "python/bindings.h"
 
 namespace kosei::python {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/motion_io.h"
+#include "core/formats/motion_io.h"
 
 namespace kosei::python {
 namespace {

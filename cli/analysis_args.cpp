@@ -47,17 +47,12 @@ bool read_effector(const Args& args, const std::string& name, std::vector<BodyPa
                    std::string& error) {
   auto e = args.value(name);
   if (!e) return true;
-  if (*e == "all") {
-    out = {kLimbParts.begin(), kLimbParts.end()};
-    return true;
-  }
-  BodyPart part{};
-  if (!parse_body_part(*e, part) ||
-      std::find(kLimbParts.begin(), kLimbParts.end(), part) == kLimbParts.end()) {
+  auto parts = limb_effectors(*e);
+  if (!parts) {
     error = name + " must be left_hand, right_hand, left_foot, right_foot or all, got '" + *e + "'";
     return false;
   }
-  out = {part};
+  out = std::move(*parts);
   return true;
 }
 

@@ -20,15 +20,13 @@ namespace py = pybind11;
 
 using SharedAnalysis = std::shared_ptr<Analysis>;
 
-// A limb name or "all", as kosei-cli's --effector and --align-on take them.
+// limb_effectors(name), or kosei.Error naming the option.
 std::vector<BodyPart> effectors_from(const std::string& name, const char* option) {
-  if (name == "all") return {kLimbParts.begin(), kLimbParts.end()};
-  BodyPart part{};
-  if (!parse_body_part(name, part) ||
-      std::find(kLimbParts.begin(), kLimbParts.end(), part) == kLimbParts.end())
+  auto parts = limb_effectors(name);
+  if (!parts)
     throw_error(std::string(option) +
                 " must be left_hand, right_hand, left_foot, right_foot or all, got '" + name + "'");
-  return {part};
+  return std::move(*parts);
 }
 
 struct AnalyzeArgs {
@@ -85,10 +83,8 @@ SharedAnalysis run_analysis(const std::vector<const Motion*>& motions,
 // A read-only 1-D view of `v`, kept alive by `owner` (the Python Analysis).
 template <typename T>
 py::array view_of(const py::object& owner, const std::vector<T>& v) {
-  py::array a(py::dtype::of<T>(), {static_cast<py::ssize_t>(v.size())}, {sizeof(T)},
-              v.empty() ? nullptr : v.data(), owner);
-  a.attr("setflags")(py::arg("write") = false);
-  return a;
+  return read_only(py::array(py::dtype::of<T>(), {static_cast<py::ssize_t>(v.size())}, {sizeof(T)},
+                             v.empty() ? nullptr : v.data(), owner));
 }
 
 // Performer k's DTW path against the reference as a read-only (steps, 2) int32 view: column 0
@@ -96,11 +92,9 @@ py::array view_of(const py::object& owner, const std::vector<T>& v) {
 py::array path_view(const py::object& owner, const DtwResult& d) {
   static_assert(sizeof(DtwStep) == 2 * sizeof(int), "DtwStep must be two packed ints");
   const py::ssize_t n = static_cast<py::ssize_t>(d.path.size());
-  py::array a(py::dtype::of<int>(), {n, py::ssize_t{2}},
-              {py::ssize_t{sizeof(DtwStep)}, py::ssize_t{sizeof(int)}},
-              d.path.empty() ? nullptr : &d.path.front().i, owner);
-  a.attr("setflags")(py::arg("write") = false);
-  return a;
+  return read_only(py::array(py::dtype::of<int>(), {n, py::ssize_t{2}},
+                             {py::ssize_t{sizeof(DtwStep)}, py::ssize_t{sizeof(int)}},
+                             d.path.empty() ? nullptr : &d.path.front().i, owner));
 }
 
 py::dict gaussians_of(const GaussianMixture& m) {

@@ -40,6 +40,13 @@ inline std::string shape_text(const pybind11::array& a) {
   return out + (a.ndim() == 1 ? ",)" : ")");
 }
 
+// `a`, no longer writeable from Python: the views of kosei's arrays are read-only, so that a
+// Motion or an Analysis cannot be changed behind the core's invariants.
+inline pybind11::array read_only(pybind11::array a) {
+  a.attr("setflags")(pybind11::arg("write") = false);
+  return a;
+}
+
 void bind_motion(pybind11::module_& m);
 void bind_analysis(pybind11::module_& m);
 

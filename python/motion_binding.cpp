@@ -22,9 +22,8 @@ static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed dou
 // `shape`, kept alive by `owner` (the Python Motion).
 py::array view(const py::object& owner, const double* data, std::vector<py::ssize_t> shape,
                std::vector<py::ssize_t> strides) {
-  py::array a(py::dtype::of<double>(), std::move(shape), std::move(strides), data, owner);
-  a.attr("setflags")(py::arg("write") = false);
-  return a;
+  return read_only(
+      py::array(py::dtype::of<double>(), std::move(shape), std::move(strides), data, owner));
 }
 
 py::array rotations_view(const py::object& self) {

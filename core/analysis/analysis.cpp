@@ -397,6 +397,15 @@ std::vector<int> unique_stop_frames(const std::vector<int>& stops, int last) {
   return f;
 }
 
+std::optional<std::vector<BodyPart>> limb_effectors(const std::string& name) {
+  if (name == "all") return std::vector<BodyPart>(kLimbParts.begin(), kLimbParts.end());
+  BodyPart part{};
+  if (!parse_body_part(name, part) ||
+      std::find(kLimbParts.begin(), kLimbParts.end(), part) == kLimbParts.end())
+    return std::nullopt;
+  return std::vector<BodyPart>{part};
+}
+
 Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions& o) {
   const int k_count = static_cast<int>(inputs.size());
   if (Status s = validate_options(k_count, o); !s) return s.error();

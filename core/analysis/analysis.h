@@ -47,6 +47,11 @@ struct NamedMotion {
 inline constexpr std::array<BodyPart, 4> kLimbParts = {BodyPart::LeftHand, BodyPart::RightHand,
                                                        BodyPart::LeftFoot, BodyPart::RightFoot};
 
+// The effectors a limb name (body_part_name() of a kLimbParts entry) or "all" (the four limbs)
+// names, as kosei-cli's --effector and --align-on and the Python module take them; nullopt for
+// any other name.
+std::optional<std::vector<BodyPart>> limb_effectors(const std::string& name);
+
 // The mixture options analyze() uses by default, in samples at 120 Hz (scaled to the analysis
 // frame rate): the narrowest Gaussian has sigma 3 samples (25 ms, a bell 60 ms wide at half
 // height: the wave strokes of the Bandai takes last about 200 ms, a capture spike less), the

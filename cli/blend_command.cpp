@@ -1,7 +1,6 @@
 // kosei-cli blend: analyse the inputs, blend them with uniform ratios or a session's, write the
 // blend as BVH or glTF with its feet cleaned (foot_cleanup.h; --no-contact-cleanup turns it off),
 // and print a short JSON summary with foot sliding and floor penetration (contact_metrics.h).
-#include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <tuple>
@@ -9,9 +8,11 @@
 #include "cli/analysis_args.h"
 #include "cli/commands.h"
 #include "core/base/file_io.h"
-#include "core/contacts/blend_cleanup.h"
+#include "core/contacts/blend_output.h"
 #include "core/formats/motion_io.h"
+#include "core/session/blend_json.h"
 #include "core/session/session.h"
+#include "core/synthesis/ratio_settings.h"
 #include "core/synthesis/synthesis.h"
 
 namespace kosei::cli {
@@ -105,11 +106,11 @@ std::optional<AnalysisOptions> merged_options(const Args& args, const Session* s
 }
 
 // The ratios: the session's (checked against the analysis; not needed when the command line
-// gives all three aspects) or an equal blend, then the command line's uniform ratios and gain.
+// gives all three aspects) or an equal blend, then the command line's uniform ratios and gain
+// (apply_ratio_settings(), as the Python module).
 Result<BlendRatios> blend_ratios(const Args& args, const RatioShape& shape, const Session* session,
                                  const std::string& session_path) {
-  const int k = shape.performers;
-  BlendRatios r = uniform_ratios(shape, 1.0 / k, 1.0 / k, 1.0 / k);
+  BlendRatios r = equal_ratios(shape);
   const bool all_given = args.has("--stop-time") && args.has("--stop-pose") && args.has("--style");
   if (session && session->ratios) {
     if (all_given) {
@@ -120,53 +121,15 @@ Result<BlendRatios> blend_ratios(const Args& args, const RatioShape& shape, cons
       r = *session->ratios;
     }
   }
-  const std::pair<const char*, std::vector<double> ListRatios::*> aspects[] = {
-      {"--stop-time", &ListRatios::stop_time},
-      {"--stop-pose", &ListRatios::stop_pose},
-      {"--style", &ListRatios::style}};
+  RatioSettings settings;
+  const std::pair<const char*, Aspect> aspects[] = {{"--stop-time", Aspect::StopTime},
+                                                    {"--stop-pose", Aspect::StopPose},
+                                                    {"--style", Aspect::Style}};
   for (const auto& [name, aspect] : aspects)
     if (auto v = args.value(name))
-      set_every_entry(r, aspect, performer_weights(k, *parse_double(*v)));
-  if (auto g = args.value("--style-gain")) r.style_gain = *parse_double(*g);
-  return r;
-}
-
-// One motion's sliding and penetration.
-nlohmann::ordered_json metrics_json(const ContactMetrics& m) {
-  nlohmann::ordered_json j;
-  j["sliding_cm_per_s"] = m.sliding_cm_per_s;
-  j["left_sliding_cm_per_s"] = m.feet[0].cm_per_s;
-  j["right_sliding_cm_per_s"] = m.feet[1].cm_per_s;
-  j["contact_s"] = m.feet[0].contact_s + m.feet[1].contact_s;
-  j["penetration_max_cm"] = m.penetration_max_cm;
-  j["penetration_mean_cm"] = m.penetration_mean_cm;
-  j["penetration_share"] = m.penetration_share;
-  return j;
-}
-
-// The summary's "contacts": whether the output was cleaned and how strongly (blend_cleanup.h: 0 on
-// a single performer, 1 from kCleanupFadeDistance away), the metrics of every input (its own
-// contacts), of the raw and of the cleaned blend (the blend's contacts), the blend's contact
-// count per foot and the clean-up's time.
-nlohmann::ordered_json contacts_json(const Analysis& analysis, const BlendContactReport& report,
-                                     const CleanedBlend& cleaned, bool cleanup, double strength,
-                                     double ms) {
-  nlohmann::ordered_json j;
-  j["cleanup"] = cleanup;
-  j["cleanup_strength"] = cleanup ? strength : 0.0;
-  nlohmann::ordered_json inputs = nlohmann::ordered_json::array();
-  for (size_t k = 0; k < report.inputs.size(); ++k) {
-    nlohmann::ordered_json in = metrics_json(report.inputs[k]);
-    in["name"] = analysis.performers[k].name;
-    inputs.push_back(std::move(in));
-  }
-  j["inputs"] = std::move(inputs);
-  j["raw_blend"] = metrics_json(report.raw);
-  j["cleaned_blend"] = metrics_json(report.cleaned);
-  j["left_contacts"] = cleaned.contacts.feet[0].intervals.size();
-  j["right_contacts"] = cleaned.contacts.feet[1].intervals.size();
-  j["cleanup_ms"] = ms;
-  return j;
+      settings.master[static_cast<int>(aspect)] = GivenWeights{*parse_double(*v)};
+  if (auto g = args.value("--style-gain")) settings.style_gain = *parse_double(*g);
+  return apply_ratio_settings(std::move(r), settings);
 }
 
 // True when `path` names one of `inputs` (empty entries are ignored).
@@ -231,20 +194,9 @@ int run_blend(const std::vector<std::string>& raw) {
   if (std::string p = validate_ratios(*ratios, *shape); !p.empty()) return fail(p);
 
   const bool cleanup = !args->has("--no-contact-cleanup") && (!session || session->contact_cleanup);
-  const auto start = std::chrono::steady_clock::now();
-  auto synthesiser = Synthesiser::create(*analysis, *ratios);
-  const auto synthesised = std::chrono::steady_clock::now();
-  const double ms = std::chrono::duration<double, std::milli>(synthesised - start).count();
-  if (!synthesiser) return fail(synthesiser.error().what());
-  auto contacts = performer_contacts(*analysis);
-  if (!contacts) return fail(contacts.error().what());
-  const auto cleanup_start = std::chrono::steady_clock::now();
-  auto cleaned = clean_blend(*analysis, *synthesiser, *contacts);
-  const double cleanup_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cleanup_start)
-          .count();
-  if (!cleaned) return fail(cleaned.error().what());
-  const Motion& motion = cleanup ? cleaned->motion : synthesiser->motion();
+  auto blend = blend_output(*analysis, *ratios, cleanup);
+  if (!blend) return fail(blend.error().what());
+  const Motion& motion = blend->motion;
   if (Status s = save_motion(motion, *out, sources); !s) return fail(s.error().what());
   if (!save_path.empty()) {
     Session saved{files, *options, skeleton_path, *ratios, cleanup};
@@ -258,10 +210,8 @@ int run_blend(const std::vector<std::string>& raw) {
   summary["duration_s"] = motion.duration();
   summary["performers"] = shape->performers;
   summary["segments"] = shape->body_segments;
-  summary["synthesis_ms"] = ms;
-  summary["contacts"] =
-      contacts_json(*analysis, blend_contact_report(*analysis, *synthesiser, *contacts, *cleaned),
-                    *cleaned, cleanup, blend_cleanup_strength(*ratios), cleanup_ms);
+  summary["synthesis_ms"] = blend->synthesis_ms;
+  summary["contacts"] = blend_contacts_json(*analysis, *blend);
   std::cout << summary.dump(2) << "\n";
   return 0;
 }

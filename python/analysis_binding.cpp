@@ -11,6 +11,7 @@
 
 #include "core/analysis/analysis.h"
 #include "core/session/analysis_json.h"
+#include "core/synthesis/synthesis.h"
 #include "python/bindings.h"
 
 namespace kosei::python {
@@ -174,6 +175,20 @@ void bind_analysis_class(py::module_& m) {
                                for (const DtwResult& d : a.alignments) out.push_back(d.cost);
                                return out;
                              })
+      .def_property_readonly(
+          "ratio_shape",
+          [](const Analysis& a) {
+            const RatioShape shape = value(ratio_shape(a));
+            py::dict d;
+            d["performers"] = shape.performers;
+            d["body_segments"] = shape.body_segments;
+            d["limb_segments"] = shape.limb_segments;
+            return d;
+          },
+          "The entries kosei.Ratios.set() may override: performers, body_segments (stop times "
+          "and poses at boundaries 0 .. body_segments, styles of segments 0 .. body_segments - "
+          "1) and, per-part, limb_segments per kosei limb (left_hand, right_hand, left_foot, "
+          "right_foot).")
       .def_property_readonly("warnings", [](const Analysis& a) { return a.warnings; })
       .def_property_readonly(
           "timings",

@@ -49,5 +49,6 @@ inline pybind11::array read_only(pybind11::array a) {
 
 void bind_motion(pybind11::module_& m);
 void bind_analysis(pybind11::module_& m);
+void bind_synthesis(pybind11::module_& m);
 
 }  // namespace kosei::python

@@ -11,4 +11,5 @@ PYBIND11_MODULE(kosei, m) {
   pybind11::register_exception<kosei::python::KoseiError>(m, "Error", PyExc_ValueError);
   kosei::python::bind_motion(m);
   kosei::python::bind_analysis(m);
+  kosei::python::bind_synthesis(m);
 }

@@ -9,6 +9,9 @@
 #include <vector>
 
 #include "core/formats/motion_io.h"
+#include "core/model/smpl_motion.h"
+#include "core/model/smpl_skeleton.h"
+#include "core/prepare/mirror.h"
 
 namespace kosei::python {
 namespace {
@@ -97,6 +100,26 @@ Motion motion_from_arrays(
   return m;
 }
 
+using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// kosei.smpl_motion(): the array shapes checked here, everything else by the core's
+// smpl_motion() (frame counts, finite numbers, fps).
+Motion smpl_from_arrays(const Doubles& poses, const Doubles& trans, double fps) {
+  const bool flat = poses.ndim() == 2 && poses.shape(1) == 3 * kSmplJointCount;
+  const bool triples =
+      poses.ndim() == 3 && poses.shape(1) == kSmplJointCount && poses.shape(2) == 3;
+  if (!flat && !triples)
+    throw_error("smpl_motion: poses must have shape (frames, 72) or (frames, 24, 3), got " +
+                shape_text(poses));
+  if (trans.ndim() != 2 || trans.shape(1) != 3)
+    throw_error("smpl_motion: trans must have shape (frames, 3), got " + shape_text(trans));
+  if (trans.shape(0) != poses.shape(0))
+    throw_error("smpl_motion: poses have " + std::to_string(poses.shape(0)) + " frames, trans " +
+                std::to_string(trans.shape(0)));
+  return value(smpl_motion({poses.data(), static_cast<size_t>(poses.size())},
+                           {trans.data(), static_cast<size_t>(trans.size())}, fps));
+}
+
 }  // namespace
 
 void bind_motion(py::module_& m) {
@@ -126,12 +149,22 @@ void bind_motion(py::module_& m) {
       .def_property_readonly("frame_count", [](const Motion& s) { return s.frame_count; })
       .def_property_readonly("joint_count", &Motion::joint_count)
       .def(
+          "mirrored", [](const Motion& s) { return mirror_motion(s, find_body_map(s.skeleton)); },
+          "Its left/right mirror image (as analyze(mirror=...) mirrors a performer): every "
+          "joint takes its partner's reflected data, the root path is reflected across the "
+          "sagittal plane. Mirroring twice gives back the motion to rounding.")
+      .def(
           "save", [](const Motion& s, const std::string& path) { check(save_motion(s, path)); },
           py::arg("path"), "Writes the motion as .bvh, .gltf or .glb (atomically).")
       .def("__repr__", [](const Motion& s) {
         return "<kosei.Motion " + std::to_string(s.joint_count()) + " joints, " +
                std::to_string(s.frame_count) + " frames at " + std::to_string(s.fps()) + " fps>";
       });
+  m.def("smpl_motion", &smpl_from_arrays, py::arg("poses"), py::arg("trans"), py::arg("fps"),
+        "A Motion on the standard 24-joint SMPL skeleton (built in: the mean-shape offsets, "
+        "metres, Y up) from axis-angle poses (frames x 72 or frames x 24 x 3, SMPL's joint "
+        "order, local to the parent) and root translations (frames x 3, metres; AIST++: "
+        "smpl_trans / smpl_scaling) at fps. Bad shapes or numbers raise kosei.Error.");
   m.def(
       "load", [](const std::string& path) { return value(load_motion(path)); }, py::arg("path"),
       "Loads a .bvh, .gltf or .glb file; a bad file raises kosei.Error('FILE:LINE: message').");

@@ -89,4 +89,10 @@ if(KOSEI_BUILD_PYTHON)
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python_module PROPERTIES ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;KOSEI_CLI=$<TARGET_FILE:kosei-cli>;KOSEI_SHARED_DATA_DIR=${PROJECT_SOURCE_DIR}/../shared/data;PYTHONDONTWRITEBYTECODE=1")
+  # cmake --install of the module into a temporary prefix, imported from there (README "Python").
+  add_test(NAME python_install
+           COMMAND ${Python_EXECUTABLE} -m unittest -v test_install
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_install PROPERTIES ENVIRONMENT
+    "KOSEI_BUILD_DIR=${CMAKE_BINARY_DIR};KOSEI_CMAKE=${CMAKE_COMMAND};KOSEI_PYTHON_INSTALL_DIR=${KOSEI_PYTHON_INSTALL_DIR};PYTHONDONTWRITEBYTECODE=1")
 endif()

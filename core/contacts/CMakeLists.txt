@@ -2,7 +2,9 @@
 # incremental form.
 kosei_core_layer(contacts
   SOURCES
-    blend_cleanup.cpp blend_contacts.cpp contact_metrics.cpp foot_cleanup.cpp ground_contact.cpp
+    blend_cleanup.cpp blend_contacts.cpp blend_output.cpp contact_metrics.cpp foot_cleanup.cpp
+    ground_contact.cpp
   HEADERS
-    blend_cleanup.h blend_contacts.h contact_metrics.h foot_cleanup.h ground_contact.h
+    blend_cleanup.h blend_contacts.h blend_output.h contact_metrics.h foot_cleanup.h
+    ground_contact.h
   PUBLIC kosei_core_synthesis)

@@ -96,6 +96,11 @@ BlendRatios uniform_ratios(const RatioShape& shape, double stop_time, double sto
                         performer_weights(k, style));
 }
 
+BlendRatios equal_ratios(const RatioShape& shape) {
+  const double w = 1.0 / shape.performers;
+  return uniform_ratios(shape, w, w, w);
+}
+
 BlendRatios performer_ratios(const RatioShape& shape, int k) {
   const std::vector<double> w = one_hot(shape.performers, k);
   return uniform_ratios(shape, w, w, w);

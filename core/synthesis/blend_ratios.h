@@ -71,6 +71,10 @@ BlendRatios uniform_ratios(const RatioShape& shape, std::span<const double> stop
 BlendRatios uniform_ratios(const RatioShape& shape, double stop_time, double stop_pose,
                            double style);
 
+// The equal blend: every weight 1 / K (K = shape.performers), style gain 1. The default of
+// kosei-cli blend and of the Python module.
+BlendRatios equal_ratios(const RatioShape& shape);
+
 // Every ratio on performer k: the blend gives back performer k's prepared motion.
 // Precondition: 0 <= k < shape.performers.
 BlendRatios performer_ratios(const RatioShape& shape, int k);

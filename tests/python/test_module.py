@@ -28,6 +28,28 @@ def require(paths):
             raise unittest.SkipTest("missing shared data file " + p)
 
 
+def cli_blend(inputs, args, out, session=None):
+    """Runs kosei-cli blend and returns its JSON summary (optionally from a session dict)."""
+    cmd = [CLI, "blend", *inputs, *args, "-o", out]
+    if session is not None:
+        path = os.path.join(os.path.dirname(out), "session.json")
+        with open(path, "w") as f:
+            json.dump(session, f)
+        cmd += ["--session", path]
+    done = subprocess.run(cmd, check=True, capture_output=True, text=True)
+    return json.loads(done.stdout)
+
+
+def rotation_distance(a, b):
+    """Per (frame, joint): min(|a - b|, |a + b|), 0 for the same rotation (q and -q alike)."""
+    return np.minimum(np.linalg.norm(a - b, axis=-1), np.linalg.norm(a + b, axis=-1))
+
+
+def entries(weights, count):
+    """`count` copies of one weight vector, as a session's ratio arrays."""
+    return [list(weights) for _ in range(count)]
+
+
 def cli_json(*args):
     with tempfile.TemporaryDirectory() as d:
         out = os.path.join(d, "a.json")
@@ -136,6 +158,299 @@ class AnalysisTest(unittest.TestCase):
             kosei.analyze(ms, mirror=[2])
         with self.assertRaises(kosei.Error):
             kosei.analyze(ms[:1])
+
+
+class SynthesisTest(unittest.TestCase):
+    """kosei.blend() against kosei-cli blend: the same motion and the same contact report."""
+
+    def assert_same_blend(self, blend, cli_out, summary, names):
+        # The CLI's file, read back. BVH numbers are written as the shortest text that reads back
+        # as the same double, so the only difference from the module's in-memory blend is one
+        # quaternion -> Euler -> quaternion round trip, a few ulps (1e-12 leaves room for joints
+        # near gimbal lock, where that round trip loses more); the root translation is a position
+        # channel, written and read exactly. GLB stores float32: 1e-6 covers its 6e-8 rounding
+        # of a unit quaternion's components and of positions of a few metres.
+        back = kosei.load(cli_out)
+        m = blend.motion
+        bvh = cli_out.endswith(".bvh")
+        tol_q, tol_p = (1e-12, 0.0) if bvh else (1e-6, 1e-6 * max(1.0, np.abs(m.root_translation).max()))
+        self.assertEqual((back.frame_count, back.joint_count), (m.frame_count, m.joint_count))
+        self.assertEqual(back.names, m.names)
+        self.assertLessEqual(rotation_distance(back.rotations, m.rotations).max(), tol_q)
+        np.testing.assert_allclose(back.root_translation, m.root_translation, rtol=0, atol=tol_p)
+        self.assertEqual(summary["frames"], m.frame_count)
+        # Saved by the module with the same writer, the file is the CLI's byte for byte.
+        mine = cli_out + ".module" + os.path.splitext(cli_out)[1]
+        m.save(mine)
+        with open(mine, "rb") as f, open(cli_out, "rb") as g:
+            self.assertEqual(f.read(), g.read())
+        # The contact report equals the CLI's but for the clean-up's time and the inputs' names
+        # (the CLI names them by path).
+        mine, theirs = dict(blend.contacts), dict(summary["contacts"])
+        for d in (mine, theirs):
+            d.pop("cleanup_ms")
+            for i in d["inputs"]:
+                i.pop("name")
+        self.assertEqual(mine, theirs)
+        self.assertEqual([i["name"] for i in blend.contacts["inputs"]], names)
+
+    def analysis_and_session(self, inputs, args, d):
+        """The module's analysis of `inputs` with `args`, and the CLI's saved session for it."""
+        session = os.path.join(d, "saved.json")
+        cli_blend(inputs, [*args, "--save-session", session], os.path.join(d, "first.bvh"))
+        with open(session) as f:
+            return json.load(f)
+
+    def test_salsa_uniform_ratios_equal_the_cli(self):
+        require(SALSA)
+        a = kosei.analyze([kosei.load(p) for p in SALSA], names=SALSA, mirror=[1])
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "blend.bvh")
+            summary = cli_blend(SALSA, ["--mirror", "1", "--stop-time", "0.8", "--stop-pose",
+                                        "0.3", "--style", "0.6", "--style-gain", "1.5"], out)
+            r = kosei.Ratios(stop_time=0.8, stop_pose=0.3, style=0.6, style_gain=1.5)
+            blend = kosei.blend(a, r)
+            self.assert_same_blend(blend, out, summary, SALSA)
+            self.assertTrue(blend.contacts["cleanup"])
+            self.assertGreater(blend.contacts["cleanup_strength"], 0.0)
+            # synthesise() and its alias give that motion.
+            for f in (kosei.synthesise, kosei.synthesize):
+                np.testing.assert_array_equal(f(a, r).rotations, blend.motion.rotations)
+
+    def test_salsa_per_segment_ratios_equal_a_cli_session(self):
+        require(SALSA)
+        a = kosei.analyze([kosei.load(p) for p in SALSA], names=SALSA, mirror=[1])
+        b = a.ratio_shape["body_segments"]
+        self.assertGreaterEqual(b, 4)
+        r = (kosei.Ratios(stop_time=0.7, stop_pose=[0.4, 0.6], style=0.5, contact_cleanup=False)
+             .set("style", 1, 0.0).set("stop_pose", 2, [1.5, -0.5]).set("stop_time", 3, 0.95)
+             .set("style", b - 1, [0.9, 0.1]))
+        with tempfile.TemporaryDirectory() as d:
+            session = self.analysis_and_session(SALSA, ["--mirror", "1"], d)
+            blend_ratios = {"stop_time": entries([0.7, 1 - 0.7], b + 1),
+                            "stop_pose": entries([0.4, 0.6], b + 1),
+                            "style": entries([0.5, 0.5], b)}
+            blend_ratios["style"][1] = [0.0, 1.0]
+            blend_ratios["stop_pose"][2] = [1.5, -0.5]
+            blend_ratios["stop_time"][3] = [0.95, 1 - 0.95]
+            blend_ratios["style"][b - 1] = [0.9, 0.1]
+            session["blend"] = {"style_gain": 1.0, "body": blend_ratios}
+            session["contact_cleanup"] = False
+            out = os.path.join(d, "blend.glb")
+            summary = cli_blend([], [], out, session=session)
+            blend = kosei.blend(a, r)
+            self.assert_same_blend(blend, out, summary, SALSA)
+            self.assertFalse(blend.contacts["cleanup"])
+            self.assertEqual(blend.contacts["cleanup_strength"], 0.0)
+            # The overrides matter: without them the blend is another motion.
+            other = kosei.synthesise(a, kosei.Ratios(stop_time=0.7, stop_pose=[0.4, 0.6],
+                                                     style=0.5, contact_cleanup=False))
+            self.assertFalse(other.frame_count == blend.motion.frame_count and
+                             np.array_equal(other.rotations, blend.motion.rotations))
+
+    def test_wave_takes_equal_the_cli(self):
+        require(WAVE[:2])
+        pair = WAVE[:2]
+        a = kosei.analyze([kosei.load(p) for p in pair], names=pair)
+        b = a.ratio_shape["body_segments"]
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "equal.bvh")
+            summary = cli_blend(pair, [], out)  # the equal blend, the default of both
+            self.assert_same_blend(kosei.blend(a), out, summary, pair)
+
+            session = self.analysis_and_session(pair, [], d)
+            ratios = {"stop_time": entries([0.2, 0.8], b + 1),
+                      "stop_pose": entries([0.5, 0.5], b + 1),
+                      "style": entries([1.0, 0.0], b)}
+            ratios["stop_time"][b] = [1.0, 0.0]
+            ratios["style"][0] = [0.25, 0.75]
+            session["blend"] = {"style_gain": 0.5, "body": ratios}
+            out = os.path.join(d, "segments.bvh")
+            summary = cli_blend([], [], out, session=session)
+            r = (kosei.Ratios(stop_time=[0.2, 0.8], stop_pose=0.5, style=1.0, style_gain=0.5)
+                 .set("stop_time", b, 1.0).set("style", 0, [0.25, 0.75]))
+            self.assert_same_blend(kosei.blend(a, r), out, summary, pair)
+
+    def test_ratio_one_gives_back_the_performer(self):
+        require(WAVE[:2])
+        a = kosei.analyze([kosei.load(p) for p in WAVE[:2]])
+        m = kosei.synthesise(a, kosei.Ratios(stop_time=1.0, stop_pose=1.0, style=1.0))
+        first = kosei.load(WAVE[0])
+        self.assertEqual(m.frame_count, first.frame_count)
+        self.assertLess(rotation_distance(m.rotations, first.rotations).max(), 1e-9)
+
+    def test_bad_ratios_raise_not_crash(self):
+        require(WAVE[:2])
+        a = kosei.analyze([kosei.load(p) for p in WAVE[:2]])
+        b = a.ratio_shape["body_segments"]
+        bad = [
+            (kosei.Ratios().set("style", b, 0.5),
+             "style: segment %d of the body does not exist, it has %d segments" % (b, b)),
+            (kosei.Ratios().set("stop_pose", -1, 0.5), "boundary -1 of the body does not exist"),
+            (kosei.Ratios(style=[0.2, 0.3, 0.5]),
+             "style needs one ratio .performer 0's weight. or 2 weights .one per performer., got 3"),
+            (kosei.Ratios().set("stop_time", 1, [1.0, 0.0, 0.0]), "stop time of boundary 1 of the body needs"),
+            (kosei.Ratios(stop_time=float("nan")), "stop time: weight 0 is not a finite number"),
+            (kosei.Ratios().set("style", 0, [float("inf"), 0.0]), "weight 0 is not a finite number"),
+            (kosei.Ratios(style_gain=float("nan")), "style gain is not a finite number"),
+            (kosei.Ratios(stop_pose=5.0), r"body stop_pose 0: weight 5 is not a number in \[-1, 2\]"),
+            (kosei.Ratios(style=[0.7, 0.7]), "body style 0: weights sum to 1.4, not 1"),
+            (kosei.Ratios(style_gain=4.0), r"style gain 4 is not a number in \[0, 3\]"),
+            (kosei.Ratios().set("style", 0, 0.5, part="left_hand"), "list 1 does not exist"),
+        ]
+        for ratios, message in bad:
+            with self.subTest(message=message):
+                with self.assertRaisesRegex(kosei.Error, message):
+                    kosei.blend(a, ratios)
+        with self.assertRaisesRegex(kosei.Error, "aspect must be stop_time, stop_pose or style"):
+            kosei.Ratios().set("speed", 0, 0.5)
+        with self.assertRaisesRegex(kosei.Error, "part must be body, left_hand"):
+            kosei.Ratios().set("style", 0, 0.5, part="tail")
+        with self.assertRaisesRegex(kosei.Error, "must be a number or a sequence"):
+            kosei.Ratios(style="half")
+        with self.assertRaises(TypeError):
+            kosei.blend("not an analysis")
+
+
+SMPL_FPS = 60.0
+# Five arm movements, each 0.6 s of minimum-jerk motion between 0.5 s holds (seconds).
+SMPL_MOVES = [(0.5 + 1.1 * i, 1.1 + 1.1 * i) for i in range(5)]
+SMPL_JOINT = {n: j for j, n in enumerate(
+    ["pelvis", "l_hip", "r_hip", "spine1", "l_knee", "r_knee", "spine2", "l_ankle", "r_ankle",
+     "spine3", "l_foot", "r_foot", "neck", "l_collar", "r_collar", "head", "l_shoulder",
+     "r_shoulder", "l_elbow", "r_elbow", "l_wrist", "r_wrist", "l_hand", "r_hand"])}
+
+
+def min_jerk(u):
+    u = np.clip(u, 0.0, 1.0)
+    return u ** 3 * (10 - 15 * u + 6 * u ** 2)
+
+
+def smpl_dance(delay=0.0, amplitude=1.0, frames=400):
+    """Synthetic SMPL parameters: both arms and knees move in SMPL_MOVES (shifted by `delay`
+    seconds, scaled by `amplitude`: a second dancer's timing and style), holding still between."""
+    t = np.arange(frames) / SMPL_FPS
+    progress = sum(min_jerk((t - a - delay) / (b - a)) for a, b in SMPL_MOVES)
+    swing = amplitude * (1.0 - np.abs(progress % 2.0 - 1.0))  # 0, 1, 0, ... at the holds
+    poses = np.zeros((frames, 24, 3))
+    poses[:, SMPL_JOINT["l_shoulder"], 2] = 1.2 * swing       # raise the left arm
+    poses[:, SMPL_JOINT["r_shoulder"], 2] = -1.0 * swing      # and the right
+    poses[:, SMPL_JOINT["l_elbow"], 1] = 0.8 * swing
+    poses[:, SMPL_JOINT["r_elbow"], 1] = -0.6 * swing
+    poses[:, SMPL_JOINT["l_knee"], 0] = 0.5 * swing           # bend the knees
+    poses[:, SMPL_JOINT["r_knee"], 0] = 0.4 * swing
+    poses[:, SMPL_JOINT["l_hip"], 0] = -0.3 * swing
+    trans = np.zeros((frames, 3))
+    trans[:, 1] = 0.95 - 0.05 * swing
+    return poses, trans
+
+
+class SmplTest(unittest.TestCase):
+    def test_builds_the_standard_skeleton_from_both_pose_shapes(self):
+        poses, trans = smpl_dance()
+        m = kosei.smpl_motion(poses, trans, SMPL_FPS)
+        self.assertEqual(m.names, list(SMPL_JOINT))
+        self.assertEqual((m.frame_count, m.joint_count), (len(poses), 24))
+        self.assertEqual(m.parents[:4], [-1, 0, 0, 0])
+        self.assertAlmostEqual(m.fps, SMPL_FPS)
+        np.testing.assert_array_equal(m.offsets[SMPL_JOINT["l_knee"]],
+                                      [0.04345142, -0.38646945, 0.008037])
+        np.testing.assert_array_equal(m.root_translation, trans)
+        flat = kosei.smpl_motion(poses.reshape(len(poses), 72), trans, SMPL_FPS)
+        np.testing.assert_array_equal(flat.rotations, m.rotations)
+        # Axis-angle (x, y, z) * angle becomes (sin(a/2) axis, cos(a/2)) in (x, y, z, w) order.
+        f, j = 200, SMPL_JOINT["l_shoulder"]
+        angle = poses[f, j, 2]
+        np.testing.assert_allclose(m.rotations[f, j], [0, 0, np.sin(angle / 2), np.cos(angle / 2)],
+                                   atol=1e-15)
+
+    def test_save_load_round_trip_within_file_precision(self):
+        poses, trans = smpl_dance()
+        m = kosei.smpl_motion(poses, trans, SMPL_FPS)
+        with tempfile.TemporaryDirectory() as d:
+            # BVH: shortest round-trip numbers, so only the quaternion -> Euler -> quaternion
+            # conversion rounds (1e-12); GLB: float32 (1e-6, its rounding of unit components).
+            for ext, tol in ((".bvh", 1e-12), (".glb", 1e-6)):
+                path = os.path.join(d, "smpl" + ext)
+                m.save(path)
+                back = kosei.load(path)
+                # BVH nests joints, so it holds them in depth-first order (l_hip, l_knee, ...),
+                # not SMPL's (l_hip, r_hip, spine1, ...): compare joint by name.
+                order = [back.names.index(n) for n in m.names]
+                self.assertEqual([back.names[j] for j in order], m.names, ext)
+                self.assertEqual([m.names.index(back.names[back.parents[j]]) if j else -1
+                                  for j in order], m.parents, ext)
+                self.assertEqual(back.frame_count, m.frame_count, ext)
+                # (The root's rest offset is not kept by glTF, whose root node rests where the
+                # first frame puts it; the root's path is compared below.)
+                np.testing.assert_allclose(back.offsets[order][1:], m.offsets[1:], rtol=0,
+                                           atol=tol)
+                np.testing.assert_allclose(back.root_translation, m.root_translation, rtol=0,
+                                           atol=tol)
+                self.assertLessEqual(
+                    rotation_distance(back.rotations[:, order], m.rotations).max(), tol, ext)
+
+    def test_mirror_swaps_sides_and_reflects_across_x(self):
+        poses, trans = smpl_dance()
+        trans[:, 0] = 0.3  # off the sagittal plane
+        m = kosei.smpl_motion(poses, trans, SMPL_FPS)
+        mm = m.mirrored()
+        # SMPL's left is +X: the mirror is a reflection in the YZ plane, which maps a rotation
+        # (x, y, z, w) to (x, -y, -z, w), and joint l_ takes r_'s reflected data.
+        reflect = np.array([1.0, -1.0, -1.0, 1.0])
+        for left in ("l_shoulder", "l_elbow", "l_knee", "l_hip"):
+            l, r = SMPL_JOINT[left], SMPL_JOINT["r" + left[1:]]
+            self.assertLess(rotation_distance(mm.rotations[:, l], m.rotations[:, r] * reflect)
+                            .max(), 1e-12, left)
+            np.testing.assert_allclose(mm.offsets[l], m.offsets[r] * [-1, 1, 1], atol=1e-15)
+        np.testing.assert_allclose(mm.root_translation[:, 0], -0.3, atol=1e-15)
+        twice = mm.mirrored()
+        self.assertLess(rotation_distance(twice.rotations, m.rotations).max(), 1e-12)
+        np.testing.assert_allclose(twice.root_translation, m.root_translation, atol=1e-15)
+
+    def test_two_smpl_dancers_analyse_with_boundaries_in_the_holds(self):
+        a = kosei.smpl_motion(*smpl_dance(), SMPL_FPS)
+        b = kosei.smpl_motion(*smpl_dance(delay=0.15, amplitude=0.8), SMPL_FPS)
+        result = kosei.analyze([a, b])
+        self.assertEqual(result.warnings, [])
+        # Each hold between two movements holds exactly one stop time of each dancer, 0.1 s of
+        # slack either side, and no stop time falls in the middle of a movement.
+        for k, delay in ((0, 0.0), (1, 0.15)):
+            stops = result.stop_frames[k] / SMPL_FPS - delay
+            self.assertEqual(stops[0], -delay)
+            self.assertEqual(result.stop_frames[k][-1], a.frame_count - 1)
+            for (_, end), (start, _) in zip(SMPL_MOVES, SMPL_MOVES[1:]):
+                inside = [t for t in stops if end - 0.1 <= t <= start + 0.1]
+                self.assertEqual(len(inside), 1, "dancer %d, hold %.1f-%.1f s: %s"
+                                 % (k, end, start, stops))
+            for t in stops[1:-1]:
+                moving = [m for m in SMPL_MOVES if m[0] + 0.1 < t < m[1] - 0.1]
+                self.assertEqual(moving, [], "dancer %d stops at %.2f s" % (k, t))
+        # And they blend: the equal blend is an SMPL motion again.
+        blend = kosei.synthesise(result, kosei.Ratios())
+        self.assertEqual(blend.names, a.names)
+
+    def test_bad_smpl_input_raises(self):
+        poses, trans = smpl_dance(frames=30)
+        with self.assertRaisesRegex(kosei.Error, r"poses must have shape \(frames, 72\) or "
+                                    r"\(frames, 24, 3\), got \(30, 24, 2\)"):
+            kosei.smpl_motion(poses[:, :, :2], trans, 30.0)
+        with self.assertRaisesRegex(kosei.Error, r"trans must have shape \(frames, 3\), got \(30,\)"):
+            kosei.smpl_motion(poses, trans[:, 0], 30.0)
+        with self.assertRaisesRegex(kosei.Error, "poses have 30 frames, trans 29"):
+            kosei.smpl_motion(poses, trans[:29], 30.0)
+        with self.assertRaisesRegex(kosei.Error, "must hold 72 numbers .* got 0 numbers"):
+            kosei.smpl_motion(poses[:0], trans[:0], 30.0)
+        bad = poses.copy()
+        bad[4, 10, 1] = np.nan
+        with self.assertRaisesRegex(kosei.Error, r"poses frame 4, joint 10 \(l_foot\) is not finite"):
+            kosei.smpl_motion(bad, trans, 30.0)
+        bad = trans.copy()
+        bad[7, 2] = np.inf
+        with self.assertRaisesRegex(kosei.Error, "trans frame 7 is not finite"):
+            kosei.smpl_motion(poses, bad, 30.0)
+        with self.assertRaisesRegex(kosei.Error, "fps must be a finite number > 0, got -1"):
+            kosei.smpl_motion(poses, trans, -1.0)
 
 
 if __name__ == "__main__":

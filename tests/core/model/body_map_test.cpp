@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <fstream>
 #include <set>
 #include <string>
@@ -9,6 +10,7 @@
 
 #include "core/formats/bvh.h"
 #include "core/model/joint_names.h"
+#include "core/model/smpl_skeleton.h"
 #include "tests/support/test_data.h"
 
 namespace kosei {
@@ -396,6 +398,54 @@ TEST(BodyMap, SmplPrefersHandOverWristAndAnkleOverFoot) {
   EXPECT_EQ(m.method, "names");
   expect_partners(s, m, "left_wrist", "right_wrist");
   expect_partners(s, m, "left_foot", "right_foot");
+}
+
+// The built-in SMPL table (smpl_skeleton.h, names as AIST++ and the shared data spell them:
+// "l_hip") and the capitalised spelling other SMPL tools use ("L_Hip", "Pelvis", "Spine1").
+void expect_smpl_map(const Skeleton& s, bool capitalised) {
+  auto name = [&](std::string n) {
+    if (!capitalised) return n;
+    n[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(n[0])));
+    return n;
+  };
+  const BodyMap m = find_body_map(s);
+  EXPECT_TRUE(m.complete());
+  EXPECT_EQ(m.method, "names");
+  const std::string parts[] = {name("pelvis"), name("spine3"),  name("head"),   name("l_hand"),
+                               name("r_hand"), name("l_ankle"), name("r_ankle")};
+  expect_parts(s, m,
+               {parts[0].c_str(), parts[1].c_str(), parts[2].c_str(), parts[3].c_str(),
+                parts[4].c_str(), parts[5].c_str(), parts[6].c_str()});
+  // Every l_ joint pairs with its r_ joint; the spine, neck and head are on the midline.
+  for (int j = 0; j < s.joint_count(); ++j) {
+    const std::string& n = s.names[j];
+    if (n[0] == 'l' || n[0] == 'L')
+      expect_partners(s, m, n.c_str(),
+                      (std::string(n[0] == 'l' ? "r" : "R") + n.substr(1)).c_str());
+    else if (n[0] != 'r' && n[0] != 'R')
+      expect_midline(s, m, n.c_str());
+  }
+  // The chains run from the waist out: the left hand's through the spine, collar, shoulder,
+  // elbow and wrist; the right foot's through the hip and knee.
+  auto names_of = [&](BodyPart p) {
+    std::vector<std::string> out;
+    for (int j : m.chains[static_cast<int>(p)]) out.push_back(s.names[j]);
+    return out;
+  };
+  EXPECT_EQ(names_of(BodyPart::LeftHand),
+            (std::vector<std::string>{name("spine1"), name("spine2"), name("spine3"),
+                                      name("l_collar"), name("l_shoulder"), name("l_elbow"),
+                                      name("l_wrist"), name("l_hand")}));
+  EXPECT_EQ(names_of(BodyPart::RightFoot),
+            (std::vector<std::string>{name("r_hip"), name("r_knee"), name("r_ankle")}));
+}
+
+TEST(BodyMap, TheBuiltInSmplSkeletonInBothSpellings) {
+  Skeleton s = smpl_skeleton();
+  expect_smpl_map(s, false);
+  for (std::string& n : s.names)
+    n[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(n[0])));
+  expect_smpl_map(s, true);
 }
 
 TEST(BodyMap, UnrealAndBipedNames) {

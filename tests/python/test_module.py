@@ -271,6 +271,50 @@ class SynthesisTest(unittest.TestCase):
                  .set("stop_time", b, 1.0).set("style", 0, [0.25, 0.75]))
             self.assert_same_blend(kosei.blend(a, r), out, summary, pair)
 
+    def test_per_part_limb_overrides_and_three_performers_equal_cli_sessions(self):
+        require(WAVE)
+        with tempfile.TemporaryDirectory() as d:
+            # Per-part: a limb's list is addressed by its name, as the session's "limbs" are.
+            pair = WAVE[:2]
+            a = kosei.analyze([kosei.load(p) for p in pair], names=pair, per_part=True)
+            limbs = a.ratio_shape["limb_segments"]
+            self.assertEqual(len(limbs), 4)
+            session = self.analysis_and_session(pair, ["--per-part"], d)
+            blend_ratios = session["blend"]  # the CLI's equal blend, every list filled in
+            blend_ratios["limbs"]["right_hand"]["style"][limbs[1] - 1] = [1.0, 0.0]
+            blend_ratios["limbs"]["left_foot"]["stop_pose"][1] = [0.2, 0.8]
+            out = os.path.join(d, "parts.bvh")
+            summary = cli_blend([], [], out, session=session)
+            r = (kosei.Ratios().set("style", limbs[1] - 1, 1.0, part="right_hand")
+                 .set("stop_pose", 1, [0.2, 0.8], part="left_foot"))
+            blend = kosei.blend(a, r)
+            self.assert_same_blend(blend, out, summary, pair)
+            # The overrides move the right hand's chain and the left foot's, and only those.
+            equal = kosei.synthesise(a)
+            moved = np.abs(equal.rotations - blend.motion.rotations).max(axis=(0, 2)) > 1e-12
+            moved_names = {blend.motion.names[j] for j in np.flatnonzero(moved)}
+            self.assertTrue({"LowerArm_R", "LowerLeg_L"} <= moved_names, moved_names)
+            self.assertFalse({"LowerArm_L", "LowerLeg_R"} & moved_names, moved_names)
+            with self.assertRaisesRegex(kosei.Error, "style: segment %d of the right hand's list "
+                                        "does not exist" % limbs[1]):
+                kosei.blend(a, kosei.Ratios().set("style", limbs[1], 0.5, part="right_hand"))
+
+            # Three performers: one weight each.
+            a3 = kosei.analyze([kosei.load(p) for p in WAVE], names=WAVE)
+            b = a3.ratio_shape["body_segments"]
+            session = self.analysis_and_session(WAVE, [], d)
+            session["blend"] = {"style_gain": 1.0, "body": {
+                "stop_time": entries([0.2, 0.3, 0.5], b + 1),
+                "stop_pose": entries([0.6, 0.2, 0.2], b + 1),
+                "style": entries([0.0, 0.0, 1.0], b)}}
+            out = os.path.join(d, "three.bvh")
+            summary = cli_blend([], [], out, session=session)
+            r = kosei.Ratios(stop_time=[0.2, 0.3, 0.5], stop_pose=[0.6, 0.2, 0.2],
+                             style=[0.0, 0.0, 1.0])
+            self.assert_same_blend(kosei.blend(a3, r), out, summary, WAVE)
+            with self.assertRaisesRegex(kosei.Error, "got 2"):
+                kosei.blend(a3, kosei.Ratios(style=[0.5, 0.5]))
+
     def test_ratio_one_gives_back_the_performer(self):
         require(WAVE[:2])
         a = kosei.analyze([kosei.load(p) for p in WAVE[:2]])

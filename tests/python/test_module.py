@@ -173,16 +173,17 @@ class SynthesisTest(unittest.TestCase):
         back = kosei.load(cli_out)
         m = blend.motion
         bvh = cli_out.endswith(".bvh")
-        tol_q, tol_p = (1e-12, 0.0) if bvh else (1e-6, 1e-6 * max(1.0, np.abs(m.root_translation).max()))
+        tol_q, tol_p = (1e-12, 0.0) if bvh else (
+            1e-6, 1e-6 * max(1.0, np.abs(m.root_translation).max()))
         self.assertEqual((back.frame_count, back.joint_count), (m.frame_count, m.joint_count))
         self.assertEqual(back.names, m.names)
         self.assertLessEqual(rotation_distance(back.rotations, m.rotations).max(), tol_q)
         np.testing.assert_allclose(back.root_translation, m.root_translation, rtol=0, atol=tol_p)
         self.assertEqual(summary["frames"], m.frame_count)
         # Saved by the module with the same writer, the file is the CLI's byte for byte.
-        mine = cli_out + ".module" + os.path.splitext(cli_out)[1]
-        m.save(mine)
-        with open(mine, "rb") as f, open(cli_out, "rb") as g:
+        copy = cli_out + ".module" + os.path.splitext(cli_out)[1]
+        m.save(copy)
+        with open(copy, "rb") as f, open(cli_out, "rb") as g:
             self.assertEqual(f.read(), g.read())
         # The contact report equals the CLI's but for the clean-up's time and the inputs' names
         # (the CLI names them by path).
@@ -332,12 +333,16 @@ class SynthesisTest(unittest.TestCase):
              "style: segment %d of the body does not exist, it has %d segments" % (b, b)),
             (kosei.Ratios().set("stop_pose", -1, 0.5), "boundary -1 of the body does not exist"),
             (kosei.Ratios(style=[0.2, 0.3, 0.5]),
-             "style needs one ratio .performer 0's weight. or 2 weights .one per performer., got 3"),
-            (kosei.Ratios().set("stop_time", 1, [1.0, 0.0, 0.0]), "stop time of boundary 1 of the body needs"),
+             r"style needs one ratio \(performer 0's weight\) or 2 weights \(one per "
+             r"performer\), got 3"),
+            (kosei.Ratios().set("stop_time", 1, [1.0, 0.0, 0.0]),
+             "stop time of boundary 1 of the body needs"),
             (kosei.Ratios(stop_time=float("nan")), "stop time: weight 0 is not a finite number"),
-            (kosei.Ratios().set("style", 0, [float("inf"), 0.0]), "weight 0 is not a finite number"),
+            (kosei.Ratios().set("style", 0, [float("inf"), 0.0]),
+             "style of segment 0 of the body: weight 0 is not a finite number"),
             (kosei.Ratios(style_gain=float("nan")), "style gain is not a finite number"),
-            (kosei.Ratios(stop_pose=5.0), r"body stop_pose 0: weight 5 is not a number in \[-1, 2\]"),
+            (kosei.Ratios(stop_pose=5.0),
+             r"body stop_pose 0: weight 5 is not a number in \[-1, 2\]"),
             (kosei.Ratios(style=[0.7, 0.7]), "body style 0: weights sum to 1.4, not 1"),
             (kosei.Ratios(style_gain=4.0), r"style gain 4 is not a number in \[0, 3\]"),
             (kosei.Ratios().set("style", 0, 0.5, part="left_hand"), "list 1 does not exist"),
@@ -479,7 +484,8 @@ class SmplTest(unittest.TestCase):
         with self.assertRaisesRegex(kosei.Error, r"poses must have shape \(frames, 72\) or "
                                     r"\(frames, 24, 3\), got \(30, 24, 2\)"):
             kosei.smpl_motion(poses[:, :, :2], trans, 30.0)
-        with self.assertRaisesRegex(kosei.Error, r"trans must have shape \(frames, 3\), got \(30,\)"):
+        with self.assertRaisesRegex(kosei.Error,
+                                    r"trans must have shape \(frames, 3\), got \(30,\)"):
             kosei.smpl_motion(poses, trans[:, 0], 30.0)
         with self.assertRaisesRegex(kosei.Error, "poses have 30 frames, trans 29"):
             kosei.smpl_motion(poses, trans[:29], 30.0)
@@ -487,7 +493,8 @@ class SmplTest(unittest.TestCase):
             kosei.smpl_motion(poses[:0], trans[:0], 30.0)
         bad = poses.copy()
         bad[4, 10, 1] = np.nan
-        with self.assertRaisesRegex(kosei.Error, r"poses frame 4, joint 10 \(l_foot\) is not finite"):
+        with self.assertRaisesRegex(kosei.Error,
+                                    r"poses frame 4, joint 10 \(l_foot\) is not finite"):
             kosei.smpl_motion(bad, trans, 30.0)
         bad = trans.copy()
         bad[7, 2] = np.inf

@@ -1,6 +1,8 @@
 // kosei-cli blend: analyse the inputs, blend them with uniform ratios or a session's, write the
 // blend as BVH or glTF with its feet cleaned (foot_cleanup.h; --no-contact-cleanup turns it off),
 // and print a short JSON summary with foot sliding and floor penetration (contact_metrics.h).
+#include "cli/blend_command.h"
+
 #include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -16,9 +18,7 @@
 
 namespace kosei::cli {
 
-namespace {
-
-const std::string kUsage =
+const std::string kBlendUsage =
     std::string(
         "usage: kosei-cli blend A B [C ...] [analysis options] [--session S.json]\n"
         "                 [--stop-time R] [--stop-pose R] [--style R] [--style-gain G]\n"
@@ -40,6 +40,8 @@ const std::string kUsage =
         "                         captured; the summary's \"contacts\" reports foot sliding and\n"
         "                         floor penetration)\n") +
     kAnalysisUsage;
+
+namespace {
 
 // Checks that the ratio options given are numbers in range; false and `error` otherwise.
 bool check_ratio_options(const Args& args, std::string& error) {
@@ -178,91 +180,129 @@ bool overwrites_input(const std::string& path, const std::vector<std::string>& i
 
 }  // namespace
 
-int run_blend(const std::vector<std::string>& raw) {
+ArgSpec blend_arg_spec() {
   ArgSpec spec{{"-o", "--session", "--stop-time", "--stop-pose", "--style", "--style-gain",
                 "--save-session"},
                {"--no-contact-cleanup"}};
   add_analysis_args(spec);
-  std::string error;
-  auto args = parse_args(raw, spec, error);
-  if (!args) return usage_error(error, kUsage);
-  const auto out = args->value("-o");
-  if (!out) return usage_error("blend needs an output file: -o OUT.bvh, .glb or .gltf", kUsage);
-  const std::string ext = file_extension(*out);
+  return spec;
+}
+
+namespace {
+
+// Sets `error` and returns false, for the checks below.
+bool refuse(BlendRequestError& error, std::string message, bool usage = true) {
+  error = {std::move(message), usage};
+  return false;
+}
+
+// The request's files, session and output, before the analysis options; false and `error`.
+bool read_files_and_outputs(const Args& args, BlendRequest& r, BlendRequestError& error) {
+  const auto out = args.value("-o");
+  if (!out) return refuse(error, "blend needs an output file: -o OUT.bvh, .glb or .gltf");
+  r.output = *out;
+  const std::string ext = file_extension(r.output);
   if (ext != ".bvh" && ext != ".glb" && ext != ".gltf")
-    return usage_error(*out + ": the output must be .bvh, .glb or .gltf", kUsage);
-  if (!check_ratio_options(*args, error)) return usage_error(error, kUsage);
-
-  std::optional<Session> session;
-  const std::string session_path = args->value("--session").value_or("");
-  if (!session_path.empty()) {
-    auto s = load_session(session_path);
-    if (!s) return fail(s.error().what());
-    session = std::move(s.value());
+    return refuse(error, r.output + ": the output must be .bvh, .glb or .gltf");
+  if (!check_ratio_options(args, error.message)) return false;
+  r.session_path = args.value("--session").value_or("");
+  if (!r.session_path.empty()) {
+    auto s = load_session(r.session_path);
+    if (!s) return refuse(error, s.error().what(), false);
+    r.session = std::move(s.value());
   }
-  std::vector<std::string> files = args->positional;
-  if (files.empty() && session) files = session->inputs;
-  if (files.size() < 2) return usage_error("blend needs at least two input files", kUsage);
-  if (session && !args->positional.empty() && files.size() != session->inputs.size())
-    return usage_error("the session has " + std::to_string(session->inputs.size()) +
-                           " inputs, the command line gives " + std::to_string(files.size()),
-                       kUsage);
-  std::string skeleton_path;
-  auto options = merged_options(*args, session ? &*session : nullptr,
-                                static_cast<int>(files.size()), skeleton_path, error);
-  if (!options) return usage_error(error, kUsage);
+  r.files = args.positional;
+  if (r.files.empty() && r.session) r.files = r.session->inputs;
+  if (r.files.size() < 2) return refuse(error, "blend needs at least two input files");
+  if (r.session && !args.positional.empty() && r.files.size() != r.session->inputs.size())
+    return refuse(error, "the session has " + std::to_string(r.session->inputs.size()) +
+                     " inputs, the command line gives " + std::to_string(r.files.size()));
+  r.save_path = args.value("--save-session").value_or("");
+  return true;
+}
 
+}  // namespace
+
+std::optional<BlendRequest> blend_request(const Args& args, BlendRequestError& error) {
+  BlendRequest r;
+  r.args = args;
+  if (!read_files_and_outputs(args, r, error)) return std::nullopt;
+  auto options = merged_options(args, r.session ? &*r.session : nullptr,
+                                static_cast<int>(r.files.size()), r.skeleton_path, error.message);
+  if (!options) return std::nullopt;
+  r.options = std::move(*options);
   // Nothing written may replace a file the blend is made from (or the other output).
-  std::vector<std::string> sources = files;
-  sources.push_back(session_path);
-  sources.push_back(skeleton_path);
-  const std::string save_path = args->value("--save-session").value_or("");
-  if (overwrites_input(*out, sources)) return fail(*out + ": refusing to overwrite an input file");
-  if (!save_path.empty() &&
-      (overwrites_input(save_path, files) || overwrites_input(save_path, {skeleton_path, *out})))
-    return fail(save_path + ": refusing to overwrite an input file");
+  const std::vector<std::string> sources = {r.session_path, r.skeleton_path};
+  if (overwrites_input(r.output, r.files) || overwrites_input(r.output, sources)) {
+    error = {r.output + ": refusing to overwrite an input file", false};
+    return std::nullopt;
+  }
+  if (!r.save_path.empty() && (overwrites_input(r.save_path, r.files) ||
+                               overwrites_input(r.save_path, {r.skeleton_path, r.output}))) {
+    error = {r.save_path + ": refusing to overwrite an input file", false};
+    return std::nullopt;
+  }
+  r.cleanup = !args.has("--no-contact-cleanup") && (!r.session || r.session->contact_cleanup);
+  return r;
+}
 
-  auto analysis = analyse_files(files, *options);
-  if (!analysis) return fail(analysis.error().what());
+Result<BlendOutcome> run_blend_request(const BlendRequest& r) {
+  const Session* session = r.session ? &*r.session : nullptr;
+  auto analysis = analyse_files(r.files, r.options);
+  if (!analysis) return analysis.error();
   auto shape = ratio_shape(*analysis);
-  if (!shape) return fail(shape.error().what());
-  auto ratios = blend_ratios(*args, *shape, session ? &*session : nullptr, session_path);
-  if (!ratios) return fail(ratios.error().what());
-  if (std::string p = validate_ratios(*ratios, *shape); !p.empty()) return fail(p);
+  if (!shape) return shape.error();
+  auto ratios = blend_ratios(r.args, *shape, session, r.session_path);
+  if (!ratios) return ratios.error();
+  if (std::string p = validate_ratios(*ratios, *shape); !p.empty()) return Error{"", 0, p};
 
-  const bool cleanup = !args->has("--no-contact-cleanup") && (!session || session->contact_cleanup);
   const auto start = std::chrono::steady_clock::now();
   auto synthesiser = Synthesiser::create(*analysis, *ratios);
   const auto synthesised = std::chrono::steady_clock::now();
   const double ms = std::chrono::duration<double, std::milli>(synthesised - start).count();
-  if (!synthesiser) return fail(synthesiser.error().what());
+  if (!synthesiser) return synthesiser.error();
   auto contacts = performer_contacts(*analysis);
-  if (!contacts) return fail(contacts.error().what());
+  if (!contacts) return contacts.error();
   const auto cleanup_start = std::chrono::steady_clock::now();
   auto cleaned = clean_blend(*analysis, *synthesiser, *contacts);
   const double cleanup_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cleanup_start)
           .count();
-  if (!cleaned) return fail(cleaned.error().what());
-  const Motion& motion = cleanup ? cleaned->motion : synthesiser->motion();
-  if (Status s = save_motion(motion, *out, sources); !s) return fail(s.error().what());
-  if (!save_path.empty()) {
-    Session saved{files, *options, skeleton_path, *ratios, cleanup};
+  if (!cleaned) return cleaned.error();
+  const Motion& motion = r.cleanup ? cleaned->motion : synthesiser->motion();
+  std::vector<std::string> sources = r.files;
+  sources.push_back(r.session_path);
+  sources.push_back(r.skeleton_path);
+  if (Status s = save_motion(motion, r.output, sources); !s) return s.error();
+  if (!r.save_path.empty()) {
+    Session saved{r.files, r.options, r.skeleton_path, *ratios, r.cleanup};
     saved.options.reference_skeleton.reset();
-    if (Status s = save_session(saved, save_path); !s) return fail(s.error().what());
+    if (Status s = save_session(saved, r.save_path); !s) return s.error();
   }
   nlohmann::ordered_json summary;
-  summary["output"] = *out;
+  summary["output"] = r.output;
   summary["frames"] = motion.frame_count;
   summary["fps"] = motion.fps();
   summary["duration_s"] = motion.duration();
   summary["performers"] = shape->performers;
   summary["segments"] = shape->body_segments;
   summary["synthesis_ms"] = ms;
-  summary["contacts"] =
-      contacts_json(*analysis, blend_contact_report(*analysis, *synthesiser, *contacts, *cleaned),
-                    *cleaned, cleanup, blend_cleanup_strength(*ratios), cleanup_ms);
-  std::cout << summary.dump(2) << "\n";
+  summary["contacts"] = contacts_json(
+      *analysis, blend_contact_report(*analysis, *synthesiser, *contacts, *cleaned), *cleaned,
+      r.cleanup, blend_cleanup_strength(*ratios), cleanup_ms);
+  return BlendOutcome{std::move(analysis.value()), std::move(summary)};
+}
+
+int run_blend(const std::vector<std::string>& raw) {
+  std::string message;
+  auto args = parse_args(raw, blend_arg_spec(), message);
+  if (!args) return usage_error(message, kBlendUsage);
+  BlendRequestError error;
+  auto request = blend_request(*args, error);
+  if (!request) return error.usage ? usage_error(error.message, kBlendUsage) : fail(error.message);
+  auto outcome = run_blend_request(*request);
+  if (!outcome) return fail(outcome.error().what());
+  std::cout << outcome->summary.dump(2) << "\n";
   return 0;
 }
 

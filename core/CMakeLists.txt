@@ -7,15 +7,16 @@
 #   base -> model -> formats -> prepare -> analysis -> synthesis -> contacts -> figures
 #        -> session -> demo -> study
 #
-#   base       math, results and errors, file access, units, Euler angles, small solvers
+#   base       math, results and errors, file access, CSV, units, Euler angles, small solvers
 #   model      skeleton, joint names, body map, motion, time base, height, body mesh
 #   formats    BVH, glTF/GLB, load_motion()/save_motion() (TinyGLTF private here)
 #   prepare    mirroring, link normalisation, retargeting, floor alignment
-#   analysis   effector velocities, DTW, Gaussian mixture, segmentation, decomposition, analyze()
+#   analysis   effector velocities, DTW, Gaussian mixture, segmentation, decomposition, style
+#              magnitude, analyze()
 #   synthesis  blend ratios and their editing, the synthesiser
 #   contacts   ground contacts, contact metrics, foot clean-up, blend contacts and clean-up
 #   figures    SVG document, plot geometry, the paper's figures
-#   session    session files, analysis JSON, motion summary
+#   session    session files, analysis JSON, motion summary, batch manifests, corpus designs
 #   demo       the built-in demo pair (uses only base and model)
 #   study      the segmentation's stability under variants (uses the demo's capture noise)
 #

@@ -105,11 +105,10 @@ Result<TaskResult> run_blend_task(const BatchTask& task, const std::string& mani
     return s.error();
   Json figures = analysis_figures(outcome->analysis);
   const Json& contacts = outcome->summary["contacts"];
-  figures["contacts"] = {
-      {"sliding_cm_per_s", contacts["cleaned_blend"]["sliding_cm_per_s"]},
-      {"penetration_max_cm", contacts["cleaned_blend"]["penetration_max_cm"]},
-      {"left_contacts", contacts["left_contacts"]},
-      {"right_contacts", contacts["right_contacts"]}};
+  figures["contacts"] = {{"sliding_cm_per_s", contacts["cleaned_blend"]["sliding_cm_per_s"]},
+                         {"penetration_max_cm", contacts["cleaned_blend"]["penetration_max_cm"]},
+                         {"left_contacts", contacts["left_contacts"]},
+                         {"right_contacts", contacts["right_contacts"]}};
   return TaskResult{names, std::move(figures)};
 }
 

@@ -216,7 +216,7 @@ bool read_files_and_outputs(const Args& args, BlendRequest& r, BlendRequestError
   if (r.files.size() < 2) return refuse(error, "blend needs at least two input files");
   if (r.session && !args.positional.empty() && r.files.size() != r.session->inputs.size())
     return refuse(error, "the session has " + std::to_string(r.session->inputs.size()) +
-                     " inputs, the command line gives " + std::to_string(r.files.size()));
+                             " inputs, the command line gives " + std::to_string(r.files.size()));
   r.save_path = args.value("--save-session").value_or("");
   return true;
 }
@@ -287,9 +287,9 @@ Result<BlendOutcome> run_blend_request(const BlendRequest& r) {
   summary["performers"] = shape->performers;
   summary["segments"] = shape->body_segments;
   summary["synthesis_ms"] = ms;
-  summary["contacts"] = contacts_json(
-      *analysis, blend_contact_report(*analysis, *synthesiser, *contacts, *cleaned), *cleaned,
-      r.cleanup, blend_cleanup_strength(*ratios), cleanup_ms);
+  summary["contacts"] =
+      contacts_json(*analysis, blend_contact_report(*analysis, *synthesiser, *contacts, *cleaned),
+                    *cleaned, r.cleanup, blend_cleanup_strength(*ratios), cleanup_ms);
   return BlendOutcome{std::move(analysis.value()), std::move(summary)};
 }
 

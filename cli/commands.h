@@ -14,6 +14,9 @@ int run_analyze(const std::vector<std::string>& args);
 int run_blend(const std::vector<std::string>& args);
 int run_figure(const std::vector<std::string>& args);
 int run_stability(const std::vector<std::string>& args);
+int run_manifest(const std::vector<std::string>& args);
+int run_batch(const std::vector<std::string>& args);
+int run_batch_summary(const std::vector<std::string>& args);
 
 // Prints "kosei-cli: <message>" to stderr and returns the failure exit code (1).
 int fail(const std::string& message);

@@ -16,7 +16,11 @@ constexpr const char* kUsage =
     "  analyze A B [C ...]    segment performances into basic motions and styles (JSON)\n"
     "  blend A B [C ...] -o F blend performances by stop time, stop pose and style\n"
     "  figure A B [C ...] -o F the analysis graphs as an SVG figure\n"
-    "  stability partners|variants FILES...  the segmentation's stability figures (JSON)\n";
+    "  stability partners|variants FILES...  the segmentation's stability figures (JSON)\n"
+    "  manifest pairs|groups|reference FILES... [-o M.jsonl]  a batch manifest of pairs\n"
+    "  batch MANIFEST -o OUTDIR [--task I | --shard I/N]  run a manifest's analyses and blends\n"
+    "  batch-summary OUTDIR [-o table.csv]  one CSV row per batch task\n"
+    "Run a command without arguments for its options.\n";
 
 }  // namespace
 
@@ -34,6 +38,9 @@ int main(int argc, char** argv) {
   if (command == "blend") return kosei::cli::run_blend(args);
   if (command == "figure") return kosei::cli::run_figure(args);
   if (command == "stability") return kosei::cli::run_stability(args);
+  if (command == "manifest") return kosei::cli::run_manifest(args);
+  if (command == "batch") return kosei::cli::run_batch(args);
+  if (command == "batch-summary") return kosei::cli::run_batch_summary(args);
   if (command == "--help" || command == "-h" || command == "help") {
     std::cout << kUsage;
     return 0;

@@ -111,8 +111,8 @@ Result<std::vector<BatchTask>> parse_manifest(std::string_view text, const std::
     try {
       j = nlohmann::json::parse(content);
     } catch (const nlohmann::json::parse_error& e) {
-      return Error{path, line, "not one JSON object (one task a line): " +
-                                   json_error_message(e.what())};
+      return Error{path, line,
+                   "not one JSON object (one task a line): " + json_error_message(e.what())};
     }
     BatchTask task;
     if (std::string e = task_from_json(j, task); !e.empty()) return Error{path, line, e};

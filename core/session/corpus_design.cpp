@@ -35,7 +35,8 @@ struct IdMaker {
 
   std::string operator()(const std::string& wanted) {
     std::string id = wanted.substr(0, 190);
-    for (int n = 2; !used.insert(id).second; ++n) id = wanted.substr(0, 190) + "-" + std::to_string(n);
+    for (int n = 2; !used.insert(id).second; ++n)
+      id = wanted.substr(0, 190) + "-" + std::to_string(n);
     return id;
   }
 };

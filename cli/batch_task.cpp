@@ -37,15 +37,19 @@ Json analysis_figures(const Analysis& a) {
   for (size_t k = 0; k < a.alignments.size(); ++k)
     if (static_cast<int>(k) != a.reference) costs.push_back(a.alignments[k].cost);
   f["dtw_costs"] = costs;
+  // Per segment of the common segmentation (stop_frames: one per boundary, repeats kept), so that
+  // entry s of every performer is the same segment.
   Json performers = Json::array();
-  for (const PerformerAnalysis& p : a.performers) {
+  for (size_t k = 0; k < a.performers.size() && k < a.body.stop_frames.size(); ++k) {
+    const std::vector<int>& stops = a.body.stop_frames[k];
     std::vector<double> durations;
-    for (size_t s = 0; s + 1 < p.segment_frames.size(); ++s)
-      durations.push_back((p.segment_frames[s + 1] - p.segment_frames[s]) / a.fps);
-    std::vector<double> style = segment_style_rms(p.decomposition, p.segment_frames);
+    for (size_t s = 0; s + 1 < stops.size(); ++s)
+      durations.push_back((stops[s + 1] - stops[s]) / a.fps);
+    std::vector<double> style = segment_style_rms(a.performers[k].decomposition, stops);
     for (double& v : style) v = rad_to_deg(v);
-    performers.push_back(
-        {{"file", p.name}, {"segment_durations_s", durations}, {"style_rms_deg", style}});
+    performers.push_back({{"file", a.performers[k].name},
+                          {"segment_durations_s", durations},
+                          {"style_rms_deg", style}});
   }
   f["performers"] = performers;
   f["warnings"] = a.warnings;

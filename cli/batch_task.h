@@ -14,8 +14,10 @@
 //    "outputs": [{"name", "bytes"}], "elapsed_s",
 //    "figures" (ok): {"segment_count", "fps", "dtw_costs" (one per performer but the reference,
 //      in performer order), "performers": [{"file", "segment_durations_s", "style_rms_deg"
-//      (segment_style_rms(), in degrees)}], "warnings", "contacts" (blend: the cleaned blend's
-//      "sliding_cm_per_s", "penetration_max_cm", "left_contacts", "right_contacts")}}
+//      (segment_style_rms(), in degrees)}] (segment_count entries each: the performer's part of
+//      every segment of the common segmentation, 0 s where two boundaries meet one frame),
+//      "warnings", "contacts" (blend: the cleaned blend's "sliding_cm_per_s",
+//      "penetration_max_cm", "left_contacts", "right_contacts")}}
 // A task is finished when its record says "ok" for the same hash and every output it lists has the
 // size recorded; running it again skips it. A changed manifest line (another hash), a failed task,
 // and a missing or truncated output make it run again; inputs changed on disk do not (delete the

@@ -40,8 +40,10 @@ std::vector<double> segment_style_rms(const Decomposition& d,
   if (!valid_stops(d, segment_frames)) return {};
   std::vector<double> out;
   for (size_t s = 0; s + 1 < segment_frames.size(); ++s) {
+    const int first = segment_frames[s];
+    const int end = segment_frames[s + 1];
     const bool last = s + 2 == segment_frames.size();
-    out.push_back(rms_angle(d, segment_frames[s], segment_frames[s + 1] + (last ? 1 : 0)));
+    out.push_back(rms_angle(d, first, end + (last && end > first ? 1 : 0)));
   }
   return out;
 }

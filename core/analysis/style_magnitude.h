@@ -11,11 +11,12 @@
 
 namespace kosei {
 
-// One value per segment of `segment_frames` (stop frames, strictly increasing, 0 first and
-// d.frame_count - 1 last, as PerformerAnalysis::segment_frames): segment s covers frames
-// segment_frames[s] up to segment_frames[s + 1], the stop frame itself belonging to the segment it
-// starts and the last frame to the last segment. Empty when `segment_frames` has fewer than two
-// entries, goes outside the frames of `d` or decreases.
+// One value per segment of `segment_frames` (stop frames, non-decreasing, within the frames of
+// `d`: PerformerAnalysis::segment_frames, or a performer's TimelineSegmentation::stop_frames):
+// segment s covers frames segment_frames[s] up to segment_frames[s + 1], the stop frame itself
+// belonging to the segment it starts, and the last segment also its end frame; a segment between
+// two equal stop frames has no frames and gives 0 (the last one too). Empty when `segment_frames`
+// has fewer than two entries, goes outside the frames of `d` or decreases.
 std::vector<double> segment_style_rms(const Decomposition& d,
                                       const std::vector<int>& segment_frames);
 

@@ -11,6 +11,8 @@ bool needs_quotes(std::string_view field) {
 
 // Reading state: the rows so far, the row and field being read, and the line (for errors).
 struct CsvReader {
+  CsvReader(std::string_view t, const std::string& p) : text(t), path(p) {}
+
   std::string_view text;
   const std::string& path;
   size_t pos = 0;

@@ -115,9 +115,14 @@ TEST(CliBatch, ResultsEqualAnalyzeOnTheSamePair) {
     for (const auto& d : p["segment_durations_s"]) total += d.get<double>();
     const auto frames = analysis["performers"][1]["frames"].get<double>();
     EXPECT_NEAR(total, (frames - 1) / analysis["fps"].get<double>(), 1e-9);
-    for (const auto& s : p["style_rms_deg"]) {
-      EXPECT_GT(s.get<double>(), 0.0);  // real captures are never their basic motion
-      EXPECT_LT(s.get<double>(), 90.0);
+    // Real captures are never their basic motion: style wherever a segment has frames.
+    for (size_t seg = 0; seg < p["style_rms_deg"].size(); ++seg) {
+      const double style = p["style_rms_deg"][seg].get<double>();
+      if (p["segment_durations_s"][seg].get<double>() > 0.0)
+        EXPECT_GT(style, 0.0) << t.id << " segment " << seg;
+      else
+        EXPECT_EQ(style, 0.0) << t.id << " segment " << seg;
+      EXPECT_LT(style, 90.0);
     }
   }
 }
@@ -367,7 +372,7 @@ TEST(CliManifest, DesignsGiveTheExpectedPairCounts) {
   REQUIRE_CAPTURES();
   const fs::path dir = testing::temp_dir("manifest-designs");
   auto lines = [&](const std::string& args) {
-    const CliRun r = cli("manifest " + args + " -o " + quoted(dir / "m.jsonl"));
+    const CliRun r = cli("manifest -o " + quoted(dir / "m.jsonl") + " " + args);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     auto tasks = load_manifest((dir / "m.jsonl").string());
     EXPECT_TRUE(tasks.ok());

@@ -32,6 +32,18 @@ TEST(StyleMagnitude, IsTheRootMeanSquareAngleOfEachSegment) {
   EXPECT_NEAR(rms[1], 0.4, 1e-12);
 }
 
+TEST(StyleMagnitude, ASegmentWithoutFramesIsZero) {
+  Decomposition d = still_decomposition();
+  for (Quat& q : d.style) q = quat_axis_angle(Axis::Z, 0.3);
+  d.style[6] = d.style[7] = Quat::Identity();  // frame 3
+  const auto rms = segment_style_rms(d, {0, 2, 2, 3, 3});
+  ASSERT_EQ(rms.size(), 4u);
+  EXPECT_NEAR(rms[0], 0.3, 1e-12);
+  EXPECT_EQ(rms[1], 0.0);
+  EXPECT_NEAR(rms[2], 0.3, 1e-12);  // frame 2 only: the end frame 3 belongs to no segment
+  EXPECT_EQ(rms[3], 0.0);
+}
+
 TEST(StyleMagnitude, IsZeroForTheBasicMotionItself) {
   const auto rms = segment_style_rms(still_decomposition(), {0, 1, 3});
   EXPECT_EQ(rms, (std::vector<double>{0.0, 0.0}));

@@ -68,6 +68,21 @@ Result<std::vector<std::string>> expand_inputs(const std::vector<std::string>& n
   return out;
 }
 
+// Checks --command and --output.
+bool check_task_settings(const std::string& command, const std::string& output,
+                         std::string& error) {
+  if (command != "analyze" && command != "blend") {
+    error = "--command must be analyze or blend, got '" + command + "'";
+    return false;
+  }
+  if (!output.empty() && (command != "blend" || !valid_output_name(output))) {
+    error = "--output needs --command blend and a file name ending in .bvh, .glb or .gltf, got '" +
+            output + "'";
+    return false;
+  }
+  return true;
+}
+
 // Checks the task args against the command's options, as the batch will read them.
 bool check_task_args(const std::string& command, const std::vector<std::string>& task_args,
                      std::string& error) {
@@ -97,6 +112,8 @@ std::optional<std::vector<BatchTask>> design_tasks(const std::string& design, co
     return refuse(error, "reference needs a file REF, then the files or folders");
   auto files = expand_inputs(names);
   if (!files) return refuse(error, files.error().what());
+  if (design != "groups" && args.has("--pattern"))
+    return refuse(error, "--pattern is for the groups design");
   if (design == "pairs") return all_pairs(*files);
   if (design == "reference") return against_reference(files->front(), *files);
   const auto pattern = args.value("--pattern");
@@ -118,17 +135,8 @@ int run_manifest(const std::vector<std::string>& raw) {
   if (args->positional.empty()) return usage_error("manifest needs a design", kUsage);
   const std::string command = args->value("--command").value_or("analyze");
   const std::string output = args->value("--output").value_or("");
-  if (command != "analyze" && command != "blend")
-    return usage_error("--command must be analyze or blend, got '" + command + "'", kUsage);
-  const std::string ext = fs::path(output).extension().string();
-  if (!output.empty() && (command != "blend" || !valid_task_id(output) ||
-                          (ext != ".bvh" && ext != ".glb" && ext != ".gltf")))
-    return usage_error(
-        "--output needs --command blend and a file name ending in .bvh, .glb or "
-        ".gltf, got '" +
-            output + "'",
-        kUsage);
-  if (!check_task_args(command, task_args, error)) return usage_error(error, kUsage);
+  if (!check_task_settings(command, output, error) || !check_task_args(command, task_args, error))
+    return usage_error(error, kUsage);
   auto tasks = design_tasks(args->positional[0], *args, error);
   if (!tasks) return usage_error(error, kUsage);
 

@@ -53,11 +53,6 @@ std::string read_string(const nlohmann::json& object, const char* key, std::stri
   return "";
 }
 
-bool valid_output_name(const std::string& name) {
-  const std::string ext = fs::path(name).extension().string();
-  return valid_task_id(name) && (ext == ".bvh" || ext == ".glb" || ext == ".gltf");
-}
-
 // The task of one parsed line, or an error message.
 std::string task_from_json(const nlohmann::json& j, BatchTask& task) {
   if (!j.is_object()) return "a task must be a JSON object";
@@ -94,6 +89,11 @@ bool valid_task_id(const std::string& id) {
   for (unsigned char c : id)
     if (!std::isalnum(c) && c != '.' && c != '_' && c != '-') return false;
   return true;
+}
+
+bool valid_output_name(const std::string& name) {
+  const std::string ext = fs::path(name).extension().string();
+  return valid_task_id(name) && (ext == ".bvh" || ext == ".glb" || ext == ".gltf");
 }
 
 Result<std::vector<BatchTask>> parse_manifest(std::string_view text, const std::string& path) {

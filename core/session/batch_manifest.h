@@ -44,6 +44,9 @@ struct BatchTask {
 // True when `id` may name a task (see the format above).
 bool valid_task_id(const std::string& id);
 
+// True when `name` may be a blend task's "output": a valid_task_id() ending in .bvh, .glb or .gltf.
+bool valid_output_name(const std::string& name);
+
 // Reads manifest `text` of the file `path` (named in errors; relative inputs are resolved against
 // its folder).
 Result<std::vector<BatchTask>> parse_manifest(std::string_view text, const std::string& path);

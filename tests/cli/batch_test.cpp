@@ -408,6 +408,7 @@ TEST(CliManifest, RefusesBadDesignsAndOptions) {
       {"", "manifest needs a design"},
       {"triples " + walks, "unknown design 'triples'"},
       {"groups " + walks, "groups needs --pattern REGEX"},
+      {"pairs --pattern x " + walks, "--pattern is for the groups design"},
       {"groups --pattern '(' " + walks, "'(' is not a regular expression"},
       {"reference " + walks, "reference needs a file REF"},
       {"pairs /nonexistent/folder", "/nonexistent/folder: no such file or folder"},

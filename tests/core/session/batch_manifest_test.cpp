@@ -107,6 +107,11 @@ TEST(BatchManifest, TaskIdsAreSafeFolderNames) {
   EXPECT_FALSE(valid_task_id("a/b"));
   EXPECT_FALSE(valid_task_id("a b"));
   EXPECT_FALSE(valid_task_id(std::string(201, 'a')));
+  EXPECT_TRUE(valid_output_name("blend.glb"));
+  EXPECT_TRUE(valid_output_name("mix.gltf"));
+  EXPECT_FALSE(valid_output_name("mix.json"));
+  EXPECT_FALSE(valid_output_name("sub/mix.bvh"));
+  EXPECT_FALSE(valid_output_name(".bvh"));
 }
 
 TEST(BatchManifest, MissingFileIsAnError) {

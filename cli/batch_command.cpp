@@ -6,6 +6,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "cli/args.h"
 #include "cli/batch_task.h"
@@ -68,22 +70,44 @@ bool selected(const BatchTask& task, const Selection& s) {
   return task.index % s.shards == s.shard;
 }
 
-// Runs one task and reports it on stderr; the counts go into `totals`.
-void run_and_report(const BatchTask& task, int count, const std::string& manifest,
-                    const std::string& outdir, nlohmann::ordered_json& totals) {
+// What a batch did, printed as JSON at the end.
+struct Totals {
+  int tasks = 0;
+  int selected = 0;
+  int done = 0;
+  int skipped = 0;
+  int failed = 0;
+  std::vector<std::string> failed_ids;
+};
+
+// Runs one task and reports it on stderr, counting it in `totals`.
+void run_and_report(const BatchTask& task, const std::string& manifest, const std::string& outdir,
+                    Totals& totals) {
   const TaskRun run = run_batch_task(task, manifest, outdir);
-  std::cerr << "[" << task.index + 1 << "/" << count << "] " << task.id << ": ";
+  ++totals.selected;
+  std::cerr << "[" << task.index + 1 << "/" << totals.tasks << "] " << task.id << ": ";
   if (run.status == TaskStatus::kSkipped) {
     std::cerr << "finished earlier, skipped\n";
-    totals["skipped"] = totals["skipped"].get<int>() + 1;
+    ++totals.skipped;
   } else if (run.status == TaskStatus::kDone) {
     std::cerr << "done (" << run.elapsed_s << " s)\n";
-    totals["done"] = totals["done"].get<int>() + 1;
+    ++totals.done;
   } else {
     std::cerr << "FAILED: " << run.error << "\n";
-    totals["failed"] = totals["failed"].get<int>() + 1;
-    totals["failed_ids"].push_back(task.id);
+    ++totals.failed;
+    totals.failed_ids.push_back(task.id);
   }
+}
+
+std::string totals_json(const Totals& t) {
+  nlohmann::ordered_json j;
+  j["tasks"] = t.tasks;
+  j["selected"] = t.selected;
+  j["done"] = t.done;
+  j["skipped"] = t.skipped;
+  j["failed"] = t.failed;
+  j["failed_ids"] = t.failed_ids;
+  return j.dump();
 }
 
 }  // namespace
@@ -112,16 +136,12 @@ int run_batch(const std::vector<std::string>& raw) {
   std::filesystem::create_directories(*outdir, ec);
   if (ec) return fail(*outdir + ": cannot create folder: " + ec.message());
 
-  nlohmann::ordered_json totals = {
-      {"tasks", count}, {"selected", 0}, {"done", 0},
-      {"skipped", 0},   {"failed", 0},   {"failed_ids", nlohmann::ordered_json::array()}};
-  for (const BatchTask& task : *tasks) {
-    if (!selected(task, *selection)) continue;
-    totals["selected"] = totals["selected"].get<int>() + 1;
-    run_and_report(task, count, manifest, *outdir, totals);
-  }
-  std::cout << totals.dump() << "\n";
-  return totals["failed"].get<int>() > 0 ? 1 : 0;
+  Totals totals;
+  totals.tasks = count;
+  for (const BatchTask& task : *tasks)
+    if (selected(task, *selection)) run_and_report(task, manifest, *outdir, totals);
+  std::cout << totals_json(totals) << "\n";
+  return totals.failed > 0 ? 1 : 0;
 }
 
 }  // namespace kosei::cli

@@ -11,6 +11,7 @@
 #include "app/editor/blend_editor.h"
 #include "app/editor/display_units.h"
 #include "app/editor/file_window.h"
+#include "core/analysis/dtw.h"
 #include "core/model/motion.h"
 #include "core/synthesis/ratio_edit.h"
 #include "render/camera.h"
@@ -94,12 +95,12 @@ struct Notice {
 // The analysis options the user edits (the rest of core's AnalysisOptions keep their defaults).
 // Mirroring comes from each Performer's `mirrored`; the analysis reads the originals.
 struct AnalysisSettings {
-  int effector = 3;                   // BodyPart (default LeftHand, the paper's choice)
-  double alpha = 0.5;                 // DTW diagonal discount
-  double beta = 1.0 / (0.15 * 0.15);  // DTW sharpness (core kDtwDefaultBeta)
-  int gaussians = 0;                  // number of Gaussians, 0 = automatic (BIC)
-  double smoothing_s = 1.0 / 60.0;    // velocity smoothing sigma in seconds
-  int reference = 0;                  // reference performer
+  int effector = 3;                 // BodyPart (default LeftHand, the paper's choice)
+  double alpha = 0.5;               // DTW diagonal discount
+  double beta = kDtwDefaultBeta;    // DTW sharpness
+  int gaussians = 0;                // number of Gaussians, 0 = automatic (BIC)
+  double smoothing_s = 1.0 / 60.0;  // velocity smoothing sigma in seconds
+  int reference = 0;                // reference performer
   // Per-part mode: align on all four limbs, segment each from its own effector (`effector` is
   // then ignored); the blend then has sliders per limb.
   bool per_part = false;

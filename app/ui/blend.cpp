@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/ui/palette.h"
 #include "core/analysis/analysis.h"
 #include "core/contacts/blend_cleanup.h"
 
@@ -95,13 +96,9 @@ bool redo_blend_edit(AppState& state) {
 
 namespace {
 
-const ImVec4 kErrorColour(1.0f, 0.5f, 0.46f, 1.0f);
-const ImU32 kHighlight = IM_COL32(245, 158, 71, 46);  // the accent, faint: the hovered segment
+using palette::dim_text;
+using palette::kErrorText;
 constexpr float kLabelColumn = 70.0f;
-
-ImVec4 dim_text() {
-  return ImGui::GetStyle().Colors[ImGuiCol_TextDisabled];
-}
 
 // What the sliders edit: the list shown, the bounds, the names at either end.
 struct PanelContext {
@@ -247,7 +244,7 @@ void cleanup_line(AppState& state) {
   const std::string& error = state.blend.contact_error();
   if (error.empty()) return;
   ImGui::SameLine();
-  ImGui::TextColored(kErrorColour, "unavailable");
+  ImGui::TextColored(kErrorText, "unavailable");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", error.c_str());
 }
 
@@ -324,7 +321,7 @@ bool segment_row_cells(AppState& state, const PanelContext& ctx, int row, bool s
   ImGui::TableNextRow();
   ImGui::TableNextColumn();
   const bool over = mouse_over_row(ImGui::GetCursorScreenPos().y);
-  if (shared || over) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg1, kHighlight);
+  if (shared || over) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg1, palette::kAccentFaint);
   ImGui::PushID(row);
   ImGui::AlignTextToFramePadding();
   row_label(state, row);
@@ -405,7 +402,7 @@ void panel_contents(AppState& state, float height) {
   list_combo(state, ctx);
   if (!state.blend_view.error.empty()) {
     ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextColored(kErrorColour, "%s", state.blend_view.error.c_str());
+    ImGui::TextColored(kErrorText, "%s", state.blend_view.error.c_str());
     ImGui::PopTextWrapPos();
   }
   const float footer_height = ImGui::GetTextLineHeightWithSpacing();
@@ -438,7 +435,7 @@ void draw_blend_panel(AppState& state, float x, float y, float width, float heig
     ImGui::Separator();
     ImGui::PushTextWrapPos(0.0f);
     const bool failed = !state.analysis.status.error.empty() || !state.blend_view.error.empty();
-    ImGui::TextColored(failed ? kErrorColour : dim_text(), "%s", reason.c_str());
+    ImGui::TextColored(failed ? kErrorText : dim_text(), "%s", reason.c_str());
     ImGui::PopTextWrapPos();
   } else {
     panel_contents(state, height);

@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "app/editor/app_state.h"
+#include "app/ui/palette.h"
 #include "core/formats/motion_io.h"
 
 namespace kosei {
@@ -32,12 +33,9 @@ constexpr std::array<FormatChoice, 3> kFormats{{
     {ExportFormat::Bvh, "BVH (.bvh)"},
 }};
 
-ImVec4 dim_text() {
-  return ImGui::GetStyle().Colors[ImGuiCol_TextDisabled];
-}
-
-const ImVec4 kErrorText(1.0f, 0.62f, 0.58f, 1.0f);
-const ImVec4 kSessionText(0.62f, 0.80f, 1.0f, 1.0f);
+using palette::dim_text;
+using palette::kErrorText;
+using palette::kSessionText;
 
 bool contains(const std::vector<std::string>& list, const std::string& s) {
   return std::find(list.begin(), list.end(), s) != list.end();

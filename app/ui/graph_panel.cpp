@@ -9,6 +9,7 @@
 
 #include "app/editor/figures.h"
 #include "app/ui/analysis_options.h"
+#include "app/ui/palette.h"
 #include "app/ui/plot_axes.h"
 
 namespace kosei {
@@ -17,17 +18,13 @@ namespace {
 
 constexpr float kGap = 14.0f;
 
-ImU32 colour_u32(const glm::vec3& c, float alpha = 1.0f) {
-  return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, alpha));
-}
-
-const ImU32 kSumColour = IM_COL32(235, 236, 240, 255);
-const ImU32 kCurveColour = IM_COL32(150, 156, 170, 255);
-const ImU32 kGaussianColour = IM_COL32(176, 132, 255, 255);
-const ImU32 kSegmentColour = IM_COL32(255, 255, 255, 200);
-const ImU32 kBaselineColour = IM_COL32(120, 220, 150, 230);
-const ImU32 kCursorColour = IM_COL32(255, 92, 92, 230);
-const ImU32 kHoverColour = IM_COL32(255, 255, 255, 26);
+using palette::colour_u32;
+using palette::kBaselineColour;
+using palette::kCursorColour;
+using palette::kCurveColour;
+using palette::kGaussianColour;
+using palette::kSegmentColour;
+using palette::kSumColour;
 
 // Where the playback time is in the analysis.
 struct Cursor {
@@ -70,7 +67,7 @@ void shade_segment(ImDrawList* draw, const PlotArea& area, const std::vector<T>&
                    int segment) {
   if (segment < 0 || segment + 1 >= static_cast<int>(bounds.size())) return;
   draw_band(draw, area, static_cast<double>(bounds[static_cast<size_t>(segment)]),
-            static_cast<double>(bounds[static_cast<size_t>(segment) + 1]), kHoverColour);
+            static_cast<double>(bounds[static_cast<size_t>(segment) + 1]), palette::kPlotHover);
 }
 
 // A segment under the mouse in `area`, given boundaries in its x units; -1 when none.
@@ -156,11 +153,7 @@ int mixture_plot(ImDrawList* draw, const AppState& state, const Analysis& a, ImV
   const TimelineSegmentation& body = a.body;
   const std::vector<double>& curve = body.speed_curve;
   const GaussianMixture& m = body.mixture;
-  const auto model = [&m](double t) {
-    double sum = m.background_level;
-    for (const GaussianComponent& g : m.components) sum += component_value(g, t);
-    return sum;
-  };
+  const auto model = [&m](double t) { return mixture_value(m, t); };
   double peak = 1.0;
   for (double v : curve) peak = std::max(peak, v);
   for (const GaussianComponent& g : m.components) peak = std::max(peak, model(g.centre));
@@ -219,7 +212,7 @@ int dtw_plot(ImDrawList* draw, const AppState& state, const Analysis& a, ImVec2 
   shade_segment(draw, area, ref.segment_frames, state.analysis.hovered_segment);
   draw->PushClipRect(area.lo, area.hi, true);
   draw->AddLine(ImVec2(area.px(0), area.py(0)), ImVec2(area.px(area.x1), area.py(area.y1)),
-                IM_COL32(255, 255, 255, 40), 1.0f);
+                palette::kPlotFrame, 1.0f);
   for (int k = 0; k < static_cast<int>(a.alignments.size()); ++k) {
     const std::vector<DtwStep>& path = a.alignments[static_cast<size_t>(k)].path;
     if (k == a.reference || path.empty()) continue;
@@ -277,20 +270,6 @@ void draw_graphs(AppState& state, const Analysis& a) {
 
 float graph_panel_height(float display_height) {
   return std::clamp(0.44f * display_height, 240.0f, 520.0f);
-}
-
-int timeline_step_at(const Timeline& timeline, int reference, int reference_frame) {
-  const int length = timeline.length();
-  if (length == 0) return 0;
-  int lo = 0, hi = length - 1;  // frames of the reference are non-decreasing along the timeline
-  while (lo < hi) {
-    const int mid = (lo + hi) / 2;
-    if (timeline.frame(mid, reference) < reference_frame)
-      lo = mid + 1;
-    else
-      hi = mid;
-  }
-  return lo;
 }
 
 int segment_of(const std::vector<int>& bounds, double x) {

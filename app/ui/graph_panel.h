@@ -28,10 +28,6 @@ float graph_panel_height(float display_height);
 // runner re-analyses when they change) and state.analysis.hovered_segment.
 void draw_graph_panel(AppState& state, float x, float y, float width, float height);
 
-// The step of `timeline` where the reference (performer `reference`) first reaches frame
-// `reference_frame` (the last step when it never does); 0 for an empty timeline.
-int timeline_step_at(const Timeline& timeline, int reference, int reference_frame);
-
 // The index i of the segment [bounds[i], bounds[i+1]) holding `x` (the last segment includes
 // its end); -1 when x lies outside or there is no segment.
 int segment_of(const std::vector<int>& bounds, double x);

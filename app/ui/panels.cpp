@@ -16,6 +16,7 @@
 #include "app/ui/graph_panel.h"
 #include "app/ui/help.h"
 #include "app/ui/notices.h"
+#include "app/ui/palette.h"
 #include "core/analysis/analysis.h"
 
 namespace kosei {
@@ -26,13 +27,8 @@ constexpr float kPanelWidth = 330.0f;
 constexpr float kTransportHeight = 64.0f;
 constexpr float kMargin = 12.0f;
 
-ImU32 colour_u32(const glm::vec3& c, float alpha = 1.0f) {
-  return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, alpha));
-}
-
-ImVec4 dim_text() {
-  return ImGui::GetStyle().Colors[ImGuiCol_TextDisabled];
-}
+using palette::colour_u32;
+using palette::dim_text;
 
 // Ctrl+Z undoes a blend edit, Ctrl+Shift+Z and Ctrl+Y redo; B shows or hides the blend panel,
 // F1 or ? the help window.

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/ui/palette.h"
+
 namespace kosei {
 
 namespace {
@@ -57,7 +59,7 @@ PlotArea inset_plot(ImVec2 outer_lo, ImVec2 outer_hi, double x0, double x1, doub
 
 void draw_axes(ImDrawList* draw, const PlotArea& area, const char* title, const char* x_title,
                bool x_labels, ImU32 title_colour) {
-  draw->AddRectFilled(area.lo, area.hi, IM_COL32(14, 15, 19, 235));
+  draw->AddRectFilled(area.lo, area.hi, palette::kPlotBackground);
   const int x_target = std::max(2, static_cast<int>((area.hi.x - area.lo.x) / 90.0f));
   const int y_target = std::max(2, static_cast<int>((area.hi.y - area.lo.y) / 28.0f));
   const std::vector<double> xs = nice_ticks(area.x0, area.x1, x_target);
@@ -67,7 +69,7 @@ void draw_axes(ImDrawList* draw, const PlotArea& area, const char* title, const 
   char label[32];
   for (double x : xs) {
     const float sx = std::round(area.px(x));
-    draw->AddLine(ImVec2(sx, area.lo.y), ImVec2(sx, area.hi.y), IM_COL32(255, 255, 255, 18));
+    draw->AddLine(ImVec2(sx, area.lo.y), ImVec2(sx, area.hi.y), palette::kPlotGrid);
     if (!x_labels) continue;
     format_tick(label, sizeof label, x, x_step);
     const float w = ImGui::CalcTextSize(label).x;
@@ -77,13 +79,13 @@ void draw_axes(ImDrawList* draw, const PlotArea& area, const char* title, const 
   const float line = ImGui::GetTextLineHeight();
   for (double y : ys) {
     const float sy = std::round(area.py(y));
-    draw->AddLine(ImVec2(area.lo.x, sy), ImVec2(area.hi.x, sy), IM_COL32(255, 255, 255, 18));
+    draw->AddLine(ImVec2(area.lo.x, sy), ImVec2(area.hi.x, sy), palette::kPlotGrid);
     format_tick(label, sizeof label, y, y_step);
     const float w = ImGui::CalcTextSize(label).x;
     const float ty = std::clamp(sy - 0.5f * line, area.lo.y - 0.5f * line, area.hi.y - 0.5f * line);
     draw->AddText(ImVec2(area.lo.x - w - 6.0f, ty), text_colour(0.6f), label);
   }
-  draw->AddRect(area.lo, area.hi, IM_COL32(255, 255, 255, 40));
+  draw->AddRect(area.lo, area.hi, palette::kPlotFrame);
   draw->AddText(ImVec2(area.lo.x, area.lo.y - line - 3.0f),
                 title_colour != 0 ? title_colour : text_colour(0.95f), title);
   if (x_title != nullptr && x_title[0] != '\0') {

@@ -6,6 +6,8 @@
 
 #include <filesystem>
 
+#include "app/ui/palette.h"
+
 namespace kosei {
 
 namespace {
@@ -35,9 +37,9 @@ void apply_theme() {
   style.WindowTitleAlign = ImVec2(0.0f, 0.5f);
 
   ImVec4* c = style.Colors;
-  const ImVec4 accent = rgba(0.96f, 0.62f, 0.28f);
-  c[ImGuiCol_Text] = rgba(0.90f, 0.91f, 0.93f);
-  c[ImGuiCol_TextDisabled] = rgba(0.52f, 0.55f, 0.60f);
+  const ImVec4 accent = palette::kAccent;
+  c[ImGuiCol_Text] = palette::kText;
+  c[ImGuiCol_TextDisabled] = palette::kDimText;
   c[ImGuiCol_WindowBg] = rgba(0.075f, 0.080f, 0.095f, 0.90f);
   c[ImGuiCol_PopupBg] = rgba(0.09f, 0.095f, 0.11f, 0.97f);
   c[ImGuiCol_Border] = rgba(1.0f, 1.0f, 1.0f, 0.07f);

@@ -1,12 +1,11 @@
 #include "core/analysis/analysis.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <thread>
 
+#include "core/base/parallel.h"
 #include "core/model/timebase.h"
 #include "core/prepare/floor_alignment.h"
 #include "core/prepare/link_normalisation.h"
@@ -51,42 +50,6 @@ int worker_count(int threads, const std::vector<NamedMotion>& inputs) {
         largest, static_cast<long long>(p.motion.frame_count) * p.motion.skeleton.joint_count());
   if (largest < kParallelJointFrames) return 1;
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-}
-
-// Runs task(i) for every i in [0, count) on up to `threads` threads (>= 1), the calling thread
-// one of them; tasks must touch disjoint data. Returns the failure of the
-// lowest failing index (as a serial run stops at), after every task has finished; an exception
-// of a task is rethrown on the calling thread, the lowest index's first.
-template <typename Task>
-Status for_each_index(int count, int threads, const Task& task) {
-  const int workers = std::clamp(threads, 1, std::max(count, 1));
-  if (workers == 1) {
-    for (int i = 0; i < count; ++i)
-      if (Status s = task(i); !s) return s;
-    return Ok{};
-  }
-  std::vector<Status> status(static_cast<size_t>(count), Ok{});
-  std::vector<std::exception_ptr> thrown(static_cast<size_t>(count));
-  std::atomic<int> next{0};
-  auto work = [&] {
-    for (int i = next++; i < count; i = next++) {
-      try {
-        status[i] = task(i);
-      } catch (...) {
-        thrown[i] = std::current_exception();
-      }
-    }
-  };
-  {
-    std::vector<std::jthread> pool;
-    for (int w = 1; w < workers; ++w) pool.emplace_back(work);
-    work();
-  }
-  for (int i = 0; i < count; ++i) {
-    if (thrown[i]) std::rethrow_exception(thrown[i]);
-    if (!status[i]) return status[i];
-  }
-  return Ok{};
 }
 
 Error performer_error(const NamedMotion& p, const std::string& message) {
@@ -350,6 +313,20 @@ Timeline merge_paths(const std::vector<std::vector<DtwStep>>& paths, int referen
       }
   }
   return t;
+}
+
+int timeline_step_at(const Timeline& timeline, int reference, int reference_frame) {
+  const int length = timeline.length();
+  if (length == 0) return 0;
+  int lo = 0, hi = length - 1;  // frames of the reference are non-decreasing along the timeline
+  while (lo < hi) {
+    const int mid = (lo + hi) / 2;
+    if (timeline.frame(mid, reference) < reference_frame)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return lo;
 }
 
 std::vector<std::vector<int>> timeline_stop_frames(const Timeline& timeline,

@@ -215,6 +215,11 @@ Result<Analysis> analyze(std::vector<NamedMotion> performers, const AnalysisOpti
 Timeline merge_paths(const std::vector<std::vector<DtwStep>>& paths, int reference,
                      int reference_frames);
 
+// The step of `timeline` where the reference (performer `reference`) first reaches frame
+// `reference_frame` (the last step when it never does); 0 for an empty timeline. For the
+// viewer's cursor on the timeline graphs.
+int timeline_step_at(const Timeline& timeline, int reference, int reference_frame);
+
 // Frames of every performer at each boundary of `boundaries` (timeline steps, possibly
 // fractional, linear between the steps around it, rounded): [k][b] for every boundary, 0 first
 // and the performer's last frame last, non-decreasing (a frame below the previous one's is

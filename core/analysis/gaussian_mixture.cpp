@@ -1,15 +1,14 @@
 #include "core/analysis/gaussian_mixture.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <numeric>
 #include <string>
 #include <thread>
 
 #include "core/analysis/curve_peaks.h"
+#include "core/base/parallel.h"
 
 namespace kosei {
 namespace {
@@ -575,31 +574,6 @@ WindowPlan plan_windows(std::span<const double> curve, const MixtureOptions& o) 
   return plan;
 }
 
-// Runs task(i) for i in [0, count) on up to `threads` threads (the calling thread one of them);
-// an exception of a task is rethrown on the calling thread, the lowest index's.
-template <typename Task>
-void run_indexed(int count, int threads, const Task& task) {
-  const int workers = std::clamp(threads, 1, std::max(count, 1));
-  std::vector<std::exception_ptr> thrown(static_cast<std::size_t>(count));
-  std::atomic<int> next{0};
-  auto work = [&] {
-    for (int i = next++; i < count; i = next++) {
-      try {
-        task(i);
-      } catch (...) {
-        thrown[i] = std::current_exception();
-      }
-    }
-  };
-  {
-    std::vector<std::jthread> pool;
-    for (int w = 1; w < workers; ++w) pool.emplace_back(work);
-    work();
-  }
-  for (const std::exception_ptr& e : thrown)
-    if (e) std::rethrow_exception(e);
-}
-
 // The windowed fit described at fit_gaussian_mixture().
 GaussianMixture fit_windowed(std::span<const double> curve, const MixtureOptions& options,
                              int threads) {
@@ -662,6 +636,12 @@ Result<GaussianMixture> refit_gaussian_mixture(std::span<const double> curve,
 double component_value(const GaussianComponent& c, double t) {
   const double z = (t - c.centre) / c.sigma;
   return c.amplitude * std::exp(-0.5 * z * z);
+}
+
+double mixture_value(const GaussianMixture& mixture, double t) {
+  double sum = mixture.background_level;
+  for (const GaussianComponent& g : mixture.components) sum += component_value(g, t);
+  return sum;
 }
 
 std::vector<double> evaluate_component(const GaussianComponent& component, int length) {

@@ -134,6 +134,9 @@ Result<GaussianMixture> refit_gaussian_mixture(std::span<const double> curve,
 // A exp(-(t - c)^2 / (2 sigma^2)).
 double component_value(const GaussianComponent& component, double t);
 
+// The model curve b + sum_k A_k exp(-(t - c_k)^2 / 2 sigma_k^2) at one t.
+double mixture_value(const GaussianMixture& mixture, double t);
+
 // component_value() at t = 0 .. length-1.
 std::vector<double> evaluate_component(const GaussianComponent& component, int length);
 

@@ -256,12 +256,6 @@ void speed_panel(SvgDocument& doc, const Analysis& a, int k, const Box& box, con
   doc.close_group();
 }
 
-double mixture_value(const GaussianMixture& m, double t) {
-  double sum = m.background_level;
-  for (const GaussianComponent& g : m.components) sum += component_value(g, t);
-  return sum;
-}
-
 // Every fitted Gaussian over centre +- 5 sigma (beyond it is negligible), thin; a component
 // entirely outside the plot is drawn as a point at the nearest edge so that each has its path.
 void draw_gaussians(SvgDocument& doc, const PlotRect& r, const GaussianMixture& m) {

@@ -65,9 +65,7 @@ ListRatios& list_ratios(BlendRatios& ratios, int list) {
   return list == 0 ? ratios.body : ratios.limbs[static_cast<size_t>(list - 1)];
 }
 
-namespace {
-
-const std::vector<double>& values(const ListRatios& l, Aspect aspect) {
+const std::vector<double>& aspect_values(const ListRatios& l, Aspect aspect) {
   switch (aspect) {
     case Aspect::StopTime:
       return l.stop_time;
@@ -79,9 +77,11 @@ const std::vector<double>& values(const ListRatios& l, Aspect aspect) {
   return l.style;
 }
 
-std::vector<double>& values(ListRatios& l, Aspect aspect) {
-  return const_cast<std::vector<double>&>(values(static_cast<const ListRatios&>(l), aspect));
+std::vector<double>& aspect_values(ListRatios& l, Aspect aspect) {
+  return const_cast<std::vector<double>&>(aspect_values(static_cast<const ListRatios&>(l), aspect));
 }
+
+namespace {
 
 void set_entry(std::vector<double>& v, int entry, std::span<const double> w) {
   for (size_t k = 0; k < w.size(); ++k) v[static_cast<size_t>(entry) * w.size() + k] = w[k];
@@ -91,32 +91,34 @@ void set_entry(std::vector<double>& v, int entry, std::span<const double> w) {
 
 int entry_count(const BlendRatios& ratios, int list, Aspect aspect) {
   if (ratios.performers <= 0) return 0;
-  return static_cast<int>(values(list_ratios(ratios, list), aspect).size()) / ratios.performers;
+  return static_cast<int>(aspect_values(list_ratios(ratios, list), aspect).size()) /
+         ratios.performers;
 }
 
 double ratio_value(const BlendRatios& ratios, int list, Aspect aspect, int entry) {
-  return values(list_ratios(ratios, list), aspect)[static_cast<size_t>(entry * ratios.performers)];
+  return aspect_values(list_ratios(ratios, list),
+                       aspect)[static_cast<size_t>(entry * ratios.performers)];
 }
 
 void set_ratio_value(BlendRatios& ratios, int list, Aspect aspect, int entry, double r) {
-  set_entry(values(list_ratios(ratios, list), aspect), entry,
+  set_entry(aspect_values(list_ratios(ratios, list), aspect), entry,
             performer_weights(ratios.performers, r));
 }
 
 void set_aspect_value(BlendRatios& ratios, Aspect aspect, double r) {
   const std::vector<double> w = performer_weights(ratios.performers, r);
   for (int list = 0; list < list_count(ratios); ++list) {
-    std::vector<double>& v = values(list_ratios(ratios, list), aspect);
+    std::vector<double>& v = aspect_values(list_ratios(ratios, list), aspect);
     for (int e = 0; e < entry_count(ratios, list, aspect); ++e) set_entry(v, e, w);
   }
 }
 
 double aspect_value(const BlendRatios& ratios, Aspect aspect) {
-  const std::vector<double>& first = values(ratios.body, aspect);
+  const std::vector<double>& first = aspect_values(ratios.body, aspect);
   if (first.empty()) return NAN;
   const std::span<const double> w(first.data(), static_cast<size_t>(ratios.performers));
   for (int list = 0; list < list_count(ratios); ++list) {
-    const std::vector<double>& v = values(list_ratios(ratios, list), aspect);
+    const std::vector<double>& v = aspect_values(list_ratios(ratios, list), aspect);
     for (size_t i = 0; i < v.size(); ++i)
       if (v[i] != w[i % w.size()]) return NAN;
   }

@@ -32,6 +32,10 @@ std::string list_label(int list);
 const ListRatios& list_ratios(const BlendRatios& ratios, int list);
 ListRatios& list_ratios(BlendRatios& ratios, int list);
 
+// The weights of one aspect of a list: stop_time, stop_pose or style.
+const std::vector<double>& aspect_values(const ListRatios& l, Aspect aspect);
+std::vector<double>& aspect_values(ListRatios& l, Aspect aspect);
+
 // Number of entries of `aspect` in `list` (boundaries for stop time/pose, segments for style).
 int entry_count(const BlendRatios& ratios, int list, Aspect aspect);
 

@@ -39,18 +39,6 @@ std::string check_entry(const BlendRatios& ratios, const RatioOverride& o) {
   return {};
 }
 
-std::vector<double>& aspect_values(ListRatios& l, Aspect aspect) {
-  switch (aspect) {
-    case Aspect::StopTime:
-      return l.stop_time;
-    case Aspect::StopPose:
-      return l.stop_pose;
-    case Aspect::Style:
-      break;
-  }
-  return l.style;
-}
-
 }  // namespace
 
 Result<std::vector<double>> given_weights(const GivenWeights& given, int performers,

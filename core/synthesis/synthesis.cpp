@@ -6,13 +6,11 @@
 #include <system_error>
 #include <thread>
 
+#include "core/synthesis/ratio_edit.h"
+
 namespace kosei {
 
 namespace {
-
-const ListRatios& list_ratios(const BlendRatios& r, int list) {
-  return list == 0 ? r.body : r.limbs[list - 1];
-}
 
 // --- Correspondence ---
 

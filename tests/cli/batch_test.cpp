@@ -25,11 +25,6 @@ CliRun cli(const std::string& args) {
   return testing::run_cli(args);
 }
 
-std::string contents(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
 const std::string kWalks = testing::shared_data("bandai-styles");
 const std::string kWaves = testing::shared_data("bandai-styles/wave-both-hands");
 const std::string kWalkNormal = kWalks + "/dataset-2_walk_normal_001.bvh";
@@ -71,7 +66,7 @@ const std::vector<std::string> kCorpusIds = {"normal--feminine", "normal--mascul
                                              "wave022--wave023"};
 
 nlohmann::json json_file(const fs::path& p) {
-  return nlohmann::json::parse(contents(p));
+  return nlohmann::json::parse(testing::file_bytes(p));
 }
 
 // The batch's printed totals.
@@ -99,7 +94,7 @@ TEST(CliBatch, ResultsEqualAnalyzeOnTheSamePair) {
     for (const std::string& a : t.args) args += " " + quoted(a);
     const CliRun analyze = cli(args);
     ASSERT_EQ(analyze.exit_code, 0) << analyze.err;
-    EXPECT_EQ(contents(dir / "out" / t.id / "analysis.json"), analyze.out) << t.id;
+    EXPECT_EQ(testing::file_bytes(dir / "out" / t.id / "analysis.json"), analyze.out) << t.id;
     const auto record = json_file(dir / "out" / t.id / "task.json");
     EXPECT_EQ(record["status"], "ok");
     EXPECT_EQ(record["hash"], t.hash);
@@ -146,7 +141,7 @@ TEST(CliBatch, ReRunSkipsFinishedTasksAndRedoesTheRest) {
 
   // A deleted result, a truncated one, a task interrupted before its record and a changed
   // manifest line are redone; the others are skipped.
-  const std::string full = contents(out / "normal--masculine" / "analysis.json");
+  const std::string full = testing::file_bytes(out / "normal--masculine" / "analysis.json");
   fs::remove(out / "normal--feminine" / "analysis.json");
   testing::write_text_file(out / "normal--masculine" / "analysis.json", full.substr(0, 100));
   fs::remove(out / "feminine--masculine" / "task.json");
@@ -162,7 +157,7 @@ TEST(CliBatch, ReRunSkipsFinishedTasksAndRedoesTheRest) {
   EXPECT_EQ(totals(r)["skipped"], 1);
   EXPECT_EQ(fs::last_write_time(out / "wave020--wave021" / "task.json"),
             written["wave020--wave021"]);
-  EXPECT_EQ(contents(out / "normal--masculine" / "analysis.json"), full);
+  EXPECT_EQ(testing::file_bytes(out / "normal--masculine" / "analysis.json"), full);
   EXPECT_TRUE(fs::exists(out / "normal--feminine" / "analysis.json"));
   EXPECT_EQ(json_file(out / "wave022--wave023" / "analysis.json")["segment_count"], 6);
   EXPECT_NE(r.err.find("wave020--wave021: finished earlier, skipped"), std::string::npos) << r.err;
@@ -224,8 +219,8 @@ TEST(CliBatch, ShardsTogetherEqualAFullRun) {
   EXPECT_EQ(totals(r)["selected"], 2);
   EXPECT_EQ(totals(r)["done"], 2);
   for (const std::string& id : kCorpusIds)
-    EXPECT_EQ(contents(dir / "sharded" / id / "analysis.json"),
-              contents(dir / "full" / id / "analysis.json"))
+    EXPECT_EQ(testing::file_bytes(dir / "sharded" / id / "analysis.json"),
+              testing::file_bytes(dir / "full" / id / "analysis.json"))
         << id;
   const CliRun full = cli("batch-summary " + quoted(dir / "full"));
   const CliRun sharded = cli("batch-summary " + quoted(dir / "sharded"));
@@ -287,7 +282,7 @@ TEST(CliBatch, BlendTaskEqualsBlend) {
   const CliRun b = cli("blend " + quoted(kWalkNormal) + " " + quoted(kWalkFeminine) +
                        " --stop-time 0.25 --style 0.75 -o " + quoted(alone));
   ASSERT_EQ(b.exit_code, 0) << b.err;
-  EXPECT_EQ(contents(dir / "out" / "mix" / "blend.bvh"), contents(alone));
+  EXPECT_EQ(testing::file_bytes(dir / "out" / "mix" / "blend.bvh"), testing::file_bytes(alone));
   auto summary = json_file(dir / "out" / "mix" / "blend.json");
   auto expected = nlohmann::json::parse(b.out);
   EXPECT_EQ(summary["output"], (dir / "out" / "mix" / "blend.bvh").string());
@@ -317,7 +312,7 @@ TEST(CliBatch, SummaryHasOneRowPerTaskAndReadsBack) {
   ASSERT_EQ(batch(dir / "m.jsonl", dir / "out").exit_code, 1);
   const CliRun r = cli("batch-summary " + quoted(dir / "out") + " -o " + quoted(dir / "t.csv"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string text = contents(dir / "t.csv");
+  const std::string text = testing::file_bytes(dir / "t.csv");
   // The missing file's name, with its comma and doubled quotes, inside one quoted field.
   EXPECT_NE(text.find("missing, \"\"odd\"\".bvh"), std::string::npos) << text;
   auto rows = parse_csv(text, "t.csv");

@@ -26,11 +26,6 @@ CliRun cli(const std::string& args) {
   return testing::run_cli(args);
 }
 
-std::string contents(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
 const std::string kSalsaA = testing::shared_data("cmu-salsa/60_10_scaled.bvh");
 const std::string kSalsaB = testing::shared_data("cmu-salsa/61_10_scaled.bvh");
 
@@ -117,7 +112,7 @@ TEST(CliBlend, ASavedSessionReproducesTheBlendAndCanBeOverridden) {
                  " --style-gain 1.4 --save-session " + quoted(session) + " -o " +
                  quoted(dir / "first.bvh"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto saved = nlohmann::json::parse(contents(session));
+  const auto saved = nlohmann::json::parse(testing::file_bytes(session));
   EXPECT_EQ(saved["kosei_session"], 1);
   EXPECT_EQ(saved["inputs"][0]["path"], "performer-a.bvh");  // relative to the session
   EXPECT_DOUBLE_EQ(saved["analysis"]["alpha"].get<double>(), 0.3);
@@ -127,11 +122,11 @@ TEST(CliBlend, ASavedSessionReproducesTheBlendAndCanBeOverridden) {
   // From the session alone (another working directory, too): the same file, byte for byte.
   r = cli("blend --session " + quoted(session) + " -o " + quoted(dir / "again.bvh"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(contents(dir / "again.bvh"), contents(dir / "first.bvh"));
+  EXPECT_EQ(testing::file_bytes(dir / "again.bvh"), testing::file_bytes(dir / "first.bvh"));
   // A ratio on the command line replaces the session's.
   r = cli("blend --session " + quoted(session) + " --style 0 -o " + quoted(dir / "other.bvh"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(contents(dir / "other.bvh"), contents(dir / "first.bvh"));
+  EXPECT_NE(testing::file_bytes(dir / "other.bvh"), testing::file_bytes(dir / "first.bvh"));
   // So does an analysis option; with a different segmentation the session's ratios no longer
   // fit, so all three are given.
   const int segments = nlohmann::json::parse(r.out)["segments"];
@@ -180,12 +175,12 @@ TEST(CliBlend, RefusesToOverwriteAnInputAndReportsBadFiles) {
   ASSERT_EQ(cli("demo -o " + quoted(dir)).exit_code, 0);
   const fs::path a = dir / "performer-a.bvh", b = dir / "performer-b.bvh";
   const std::string pair = quoted(a) + " " + quoted(b);
-  const std::string before = contents(b);
+  const std::string before = testing::file_bytes(b);
   // The output onto an input, through another spelling of its path.
   CliRun r = cli("blend " + pair + " -o " + quoted(dir / "." / "performer-b.bvh"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("refusing to overwrite an input file"), std::string::npos) << r.err;
-  EXPECT_EQ(contents(b), before);
+  EXPECT_EQ(testing::file_bytes(b), before);
   // The saved session onto an input.
   r = cli("blend " + pair + " --save-session " + quoted(a) + " -o " + quoted(dir / "out.bvh"));
   EXPECT_EQ(r.exit_code, 1);
@@ -195,10 +190,10 @@ TEST(CliBlend, RefusesToOverwriteAnInputAndReportsBadFiles) {
                 quoted(dir / "out.bvh"))
                 .exit_code,
             0);
-  const std::string session = contents(dir / "s.json");
+  const std::string session = testing::file_bytes(dir / "s.json");
   r = cli("blend --session " + quoted(dir / "s.json") + " -o " + quoted(dir / "s.json"));
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_EQ(contents(dir / "s.json"), session);
+  EXPECT_EQ(testing::file_bytes(dir / "s.json"), session);
 
   // A missing input and a session of an unknown version name their files.
   r = cli("blend " + quoted(a) + " /nonexistent/b.bvh -o " + quoted(dir / "out.bvh"));

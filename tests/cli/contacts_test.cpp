@@ -27,11 +27,6 @@ std::string walks() {
   return quoted(kNormal) + " " + quoted(kFeminine);
 }
 
-std::string contents(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
 // The largest distance between the world positions of the same joint on the frames both have.
 double max_displacement(const Motion& a, const Motion& b) {
   double d = 0.0;
@@ -112,7 +107,7 @@ TEST(CliContacts, RatioOneIsThePerformerAndLeavingItMovesLittle) {
   EXPECT_EQ(one["contacts"]["cleanup_strength"], 0.0);
   EXPECT_GT(near["contacts"]["cleanup_strength"].get<double>(), 0.0);
   EXPECT_LT(near["contacts"]["cleanup_strength"].get<double>(), 1e-4);
-  EXPECT_EQ(contents(dir / "one.bvh"), contents(dir / "one-raw.bvh"));
+  EXPECT_EQ(testing::file_bytes(dir / "one.bvh"), testing::file_bytes(dir / "one-raw.bvh"));
   auto a = load_motion((dir / "one.bvh").string());
   auto b = load_motion((dir / "near.bvh").string());
   auto b_raw = load_motion((dir / "near-raw.bvh").string());

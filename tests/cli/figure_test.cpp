@@ -17,11 +17,6 @@ namespace fs = std::filesystem;
 using testing::CliRun;
 using testing::quoted;
 
-std::string contents(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
 // The demo pair written by `kosei-cli demo` into a fresh directory: "A B" quoted.
 struct DemoFiles {
   fs::path dir, a, b;
@@ -45,7 +40,7 @@ TEST(CliFigure, WritesAnSvgOfTheDemoPair) {
                                     "--width 1200 --height 800 -o " + quoted(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("wrote " + out.string()), std::string::npos) << r.err;
-  const std::string svg = contents(out);
+  const std::string svg = testing::file_bytes(out);
   testing::XmlParser parser(svg);
   auto root = parser.parse();
   ASSERT_TRUE(root.has_value()) << parser.error();
@@ -64,12 +59,12 @@ TEST(CliFigure, WritesAnSvgOfTheDemoPair) {
 
 TEST(CliFigure, RefusesToOverwriteAnInput) {
   const DemoFiles d = demo_files("cli-figure-input");
-  const std::string before = contents(d.b);
+  const std::string before = testing::file_bytes(d.b);
   const std::string other_spelling = (d.dir / "." / "performer-b.bvh").string();
   const CliRun r = testing::run_cli("figure " + d.inputs() + " -o " + quoted(other_spelling));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("refusing to overwrite an input file"), std::string::npos) << r.err;
-  EXPECT_EQ(contents(d.b), before);
+  EXPECT_EQ(testing::file_bytes(d.b), before);
 }
 
 TEST(CliFigure, ReportsBadOptions) {

@@ -31,6 +31,9 @@ Motion load_shared_bvh(const std::string& relative);
 // Writes `text` to `path` byte for byte, replacing the file.
 void write_text_file(const std::filesystem::path& path, const std::string& text);
 
+// The bytes of the file at `path` (empty when it cannot be read).
+std::string file_bytes(const std::filesystem::path& path);
+
 // A small valid BVH file, one entry per line, for tests that change single lines of it (line
 // numbers are 1-based, as in messages): Hips (6 channels) with one child Chest (3 rotations,
 // an End Site), two frames at 30 Hz.

@@ -384,3 +384,27 @@ TEST(Analysis, ReconstructionErrorIsTheRecomposedMotionsExactly) {
 
 }  // namespace
 }  // namespace kosei
+
+namespace kosei {
+namespace {
+
+// The viewer's cursor: the first step at which the reference reaches a frame.
+TEST(Analysis, TimelineStepAtIsTheFirstStepReachingTheReferenceFrame) {
+  // Reference frames along the timeline 0 0 1 2 2 2 3 (the other performer moving meanwhile).
+  Timeline t;
+  t.performers = 2;
+  const int ref[] = {0, 0, 1, 2, 2, 2, 3};
+  for (int s = 0; s < 7; ++s) {
+    t.frames.push_back(ref[s]);
+    t.frames.push_back(s);
+  }
+  EXPECT_EQ(timeline_step_at(t, 0, 0), 0);
+  EXPECT_EQ(timeline_step_at(t, 0, 1), 2);
+  EXPECT_EQ(timeline_step_at(t, 0, 2), 3);
+  EXPECT_EQ(timeline_step_at(t, 0, 3), 6);
+  EXPECT_EQ(timeline_step_at(t, 0, 9), 6);  // never reached: the last step
+  EXPECT_EQ(timeline_step_at(Timeline{}, 0, 5), 0);
+}
+
+}  // namespace
+}  // namespace kosei

@@ -17,6 +17,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy  # the Python module (python/, tests/python)
   clang libclang-rt-14-dev  # the fuzz targets (scripts/fuzz.sh, ctest fuzz_readers)
+  slurm-wlm munge  # a single-node Slurm cluster for scripts/slurm (ctest slurm_array)
 )
 # Node.js runs the glTF validator the tests use. These count as present when the commands are:
 # NodeSource's nodejs package bundles npm and conflicts with Debian's npm package.

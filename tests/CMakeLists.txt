@@ -82,6 +82,17 @@ if(KOSEI_CLANGXX AND NOT KOSEI_SANITIZE)
     "KOSEI_FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz-build;KOSEI_SHARED_DATA_DIR=${PROJECT_SOURCE_DIR}/../shared/data")
 endif()
 
+# scripts/slurm on a single-node Slurm cluster of its own (tests/cluster/slurm_test.sh): root and
+# the Debian packages slurm-wlm and munge, or it skips (77); with CI=true it fails instead. Not
+# repeated in the sanitized build: it tests the scripts and the cluster, which the sanitizers do
+# not see.
+if(NOT KOSEI_SANITIZE)
+  add_test(NAME slurm_array
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/cluster/slurm_test.sh $<TARGET_FILE:kosei-cli>
+                   ${PROJECT_SOURCE_DIR}/../shared/data)
+  set_tests_properties(slurm_array PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()
+
 # The Python module against kosei-cli (tests/python), with Debian's interpreter.
 if(KOSEI_BUILD_PYTHON)
   add_test(NAME python_module

@@ -27,6 +27,7 @@ if [ $# -ne 2 ]; then
   exit 2
 fi
 cli="$(realpath "$1")"
+export KOSEI_CLI="$cli"  # for submit.sh and, through sbatch's environment, the jobs
 data="$2/bandai-styles"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 submit="$here/scripts/slurm/submit.sh"
@@ -183,9 +184,9 @@ broken="$tmp/data/dataset-2_walk_broken_001.bvh"
 write_manifest() {
   mkdir -p "$tmp/data"
   head -c 3000 "${walks[2]}" >"$broken"  # cut in the middle of the hierarchy: a parse error
-  "$cli" manifest pairs "${walks[@]}" -o "$tmp/walks.jsonl"
-  "$cli" manifest pairs "$broken" "${walks[0]}" -o "$tmp/broken.jsonl"
-  "$cli" manifest reference "${waves[@]}" -o "$tmp/waves.jsonl"
+  "$cli" manifest pairs "${walks[@]}" -o "$tmp/walks.jsonl" 2>/dev/null
+  "$cli" manifest pairs "$broken" "${walks[0]}" -o "$tmp/broken.jsonl" 2>/dev/null
+  "$cli" manifest reference "${waves[@]}" -o "$tmp/waves.jsonl" 2>/dev/null
   cat "$tmp/walks.jsonl" "$tmp/broken.jsonl" "$tmp/waves.jsonl" >"$tmp/M.jsonl"
   mapfile -t ids < <(sed 's/^{"id":"\([^"]*\)".*/\1/' "$tmp/M.jsonl")
   [ "${#ids[@]}" -eq 7 ] || fail "the manifest has ${#ids[@]} tasks, not 7"
@@ -194,6 +195,19 @@ write_manifest() {
 # The value of FIELD (JobState, ExitCode) of array task INDEX of job JOB, from scontrol.
 array_field() {
   scontrol -o show job "$1" | grep "ArrayTaskId=$2 " | sed -n "s/.* $3=\([^ ]*\).*/\1/p"
+}
+
+# The wall time of array job JOB in seconds, from its first array task's start to its last one's
+# end (scontrol's times, to the second).
+array_wall_s() {
+  local line start end first="" last=""
+  while read -r line; do
+    start="$(date -d "$(sed -n 's/.* StartTime=\([^ ]*\).*/\1/p' <<<"$line")" +%s)"
+    end="$(date -d "$(sed -n 's/.* EndTime=\([^ ]*\).*/\1/p' <<<"$line")" +%s)"
+    if [ -z "$first" ] || [ "$start" -lt "$first" ]; then first="$start"; fi
+    if [ -z "$last" ] || [ "$end" -gt "$last" ]; then last="$end"; fi
+  done < <(scontrol -o show job "$1")
+  echo $((last - first))
 }
 
 # submit_and_wait TABLE [submit.sh options]: submits M.jsonl through submit.sh with --summary
@@ -208,7 +222,8 @@ submit_and_wait() {
   [ -n "$array_job" ] || fail "submit.sh printed no array job: $jobs"
   wait_for 180 "job $array_job's array and summary ($table)" test -s "$table"
   wait_for 60 "job $array_job to leave the queue" queue_empty
-  echo "slurm_test: job $array_job $*: array and summary took $((SECONDS - start)) s" >&2
+  echo "slurm_test: job $array_job ($(wc -l <"$table") lines in the table${*:+, $*}): submission" \
+    "to an empty queue $((SECONDS - start)) s, the array's wall time $(array_wall_s "$array_job") s" >&2
 }
 
 status_of() {
@@ -258,9 +273,10 @@ check_resubmission() {
 
 # 3. The cluster's results are the bytes of a single-process batch.
 check_against_one_process() {
-  local i
+  local i start=$SECONDS
   "$cli" batch "$tmp/M.jsonl" -o "$tmp/one" >/dev/null 2>"$tmp/one.log" ||
     fail "the single-process batch failed: $(cat "$tmp/one.log")"
+  echo "slurm_test: the single-process batch took $((SECONDS - start)) s" >&2
   for i in "${!ids[@]}"; do
     cmp "$tmp/one/${ids[i]}/analysis.json" "$tmp/out/${ids[i]}/analysis.json" ||
       fail "task $i (${ids[i]}): analysis.json differs from the single-process batch's"

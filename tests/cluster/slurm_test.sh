@@ -55,11 +55,16 @@ done
 tmp="$(mktemp -d /tmp/kosei-slurm.XXXXXX)"
 chmod 755 "$tmp"  # munged refuses a socket in a folder that not everyone may enter
 pids=()
-# On any exit: stop the daemons this script started (by their pids, slurmd before slurmctld
-# before munged), wait for them, remove the temporary folder.
+# On any exit: cancel the jobs still on our cluster (after a failure, so that no job step
+# outlives slurmd), stop the daemons this script started (by their pids, slurmd before
+# slurmctld before munged), wait for them, remove the temporary folder.
 cleanup() {
   local status=$?
   local i
+  if [ -n "${SLURM_CONF:-}" ] && [ -n "$(squeue -h 2>/dev/null)" ]; then
+    scancel --user="$(id -un)" 2>/dev/null || true
+    for ((i = 0; i < 60; i++)); do queue_empty && break; sleep 0.5; done
+  fi
   for ((i = ${#pids[@]} - 1; i >= 0; i--)); do kill "${pids[i]}" 2>/dev/null || true; done
   for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
   rm -rf "$tmp"

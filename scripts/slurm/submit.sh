@@ -54,12 +54,21 @@ cli="$(command -v "${KOSEI_CLI:-kosei-cli}")" || fail "kosei-cli not found: set 
 cli="$(realpath "$cli")"
 [ -f "$manifest" ] || fail "$manifest: no such manifest"
 manifest="$(realpath "$manifest")"
-mkdir -p "$outdir/logs"  # sbatch does not create the folder of --output: a job would fail
-outdir="$(realpath "$outdir")"
 
 # The tasks: the manifest's lines other than blank ones (spaces, tabs, CR), as kosei-cli reads it.
 tasks="$(grep -c $'[^ \t\r]' "$manifest" || true)"
 [ "$tasks" -gt 0 ] || fail "$manifest has no tasks"
+# The manifest checked here rather than by every array task: batch --task <one past the end>
+# reads the whole manifest (exit 1 naming the line of an error), then refuses the index (exit 2,
+# "... has T tasks") before it runs or creates anything.
+check="$("$cli" batch "$manifest" -o "$outdir" --task "$tasks" 2>&1)" && fail "$cli ran task $tasks"
+case "$check" in
+  *" has $tasks tasks"*) ;;
+  *) fail "$manifest is not a manifest of $tasks tasks: $(head -n 1 <<<"$check")" ;;
+esac
+
+mkdir -p "$outdir/logs"  # sbatch does not create the folder of --output: a job would fail
+outdir="$(realpath "$outdir")"
 if [ -n "$shards" ]; then
   [[ "$shards" =~ ^[1-9][0-9]*$ ]] || fail "--shards needs a count >= 1, got '$shards'"
   [ "$shards" -le "$tasks" ] || shards="$tasks"  # a shard beyond the tasks would run none

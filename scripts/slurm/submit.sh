@@ -2,7 +2,7 @@
 # Submits a kosei corpus batch to Slurm as one job array (README "Running a corpus on a cluster
 # (Slurm)"):
 #
-#   scripts/slurm/submit.sh MANIFEST OUTDIR [--shards N] [--summary TABLE.csv] [-- SBATCH_OPTION...]
+#   submit.sh MANIFEST OUTDIR [--shards N] [--summary TABLE.csv] [-- SBATCH_OPTION...]
 #
 # Without --shards, array task I runs manifest task I (--array=0-<T-1> for T tasks); with
 # --shards N, array task I runs shard I/N (--array=0-<N-1>, N capped at T). --summary submits a
@@ -49,6 +49,7 @@ fail() {
   exit 1
 }
 
+[ -z "$shards" ] || [[ "$shards" =~ ^[1-9][0-9]*$ ]] || fail "--shards needs a count >= 1, got '$shards'"
 command -v sbatch >/dev/null || fail "sbatch not found: run this on a Slurm login node"
 cli="$(command -v "${KOSEI_CLI:-kosei-cli}")" || fail "kosei-cli not found: set KOSEI_CLI or PATH"
 cli="$(realpath "$cli")"
@@ -70,7 +71,6 @@ esac
 mkdir -p "$outdir/logs"  # sbatch does not create the folder of --output: a job would fail
 outdir="$(realpath "$outdir")"
 if [ -n "$shards" ]; then
-  [[ "$shards" =~ ^[1-9][0-9]*$ ]] || fail "--shards needs a count >= 1, got '$shards'"
   [ "$shards" -le "$tasks" ] || shards="$tasks"  # a shard beyond the tasks would run none
   count="$shards"
   selection=(--shards "$shards")

@@ -33,7 +33,9 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 submit="$here/scripts/slurm/submit.sh"
 test_start=$SECONDS
 
+# Fails the test; once the cluster's folder exists, with the daemons' and jobs' logs first.
 fail() {
+  [ -z "${tmp:-}" ] || dump_logs
   echo "slurm_test: FAIL: $*" >&2
   exit 1
 }
@@ -45,7 +47,7 @@ missing_prerequisite() {
 }
 
 [ "$(id -u)" -eq 0 ] || missing_prerequisite "needs root (slurmd runs the jobs as SlurmUser root)"
-for tool in munged slurmctld slurmd sbatch scontrol squeue sinfo; do
+for tool in munged slurmctld slurmd sbatch scontrol squeue sinfo scancel; do
   command -v "$tool" >/dev/null ||
     missing_prerequisite "$tool not found: apt-get install slurm-wlm munge (scripts/kosei.sh test)"
 done
@@ -82,7 +84,7 @@ dump_logs() {
 }
 
 # wait_for SECONDS WHAT COMMAND...: polls COMMAND every 0.5 s until it succeeds; after SECONDS,
-# or as soon as a daemon of ours has died, fails naming WHAT, with the daemons' logs. Generous
+# or as soon as a daemon of ours has died, fails naming WHAT (with the logs). Generous
 # limits: the machines are slow and shared.
 wait_for() {
   local limit="$1" what="$2"
@@ -91,11 +93,9 @@ wait_for() {
   until "$@" >/dev/null 2>&1; do
     for pid in "${pids[@]}"; do
       kill -0 "$pid" 2>/dev/null && continue
-      dump_logs
       fail "a daemon (pid $pid) exited while waiting for $what"
     done
     if [ "$SECONDS" -ge "$deadline" ]; then
-      dump_logs
       fail "timed out after $limit s waiting for $what"
     fi
     sleep 0.5

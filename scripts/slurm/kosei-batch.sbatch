@@ -19,8 +19,9 @@
 # array task FAILED on nonzero. Every array task may share OUTDIR: each writes only its tasks'
 # folders, atomically, so a resubmission skips the tasks already finished.
 #
-# The defaults below suit the analyses of the shared captures (a few seconds to minutes, well
-# under a GB); override them on the sbatch command line (--time, --mem, --partition, ...).
+# The defaults below are generous: an analysis of two of the shared captures takes a fraction of
+# a second and under 10 MB; long performances take longer. Override them on the sbatch command
+# line (--time, --mem, --partition, ...).
 #SBATCH --job-name=kosei-batch
 #SBATCH --ntasks=1
 #SBATCH --cpus-per-task=1

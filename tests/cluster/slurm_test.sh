@@ -123,7 +123,8 @@ write_slurm_conf() {
   # Two consecutive ports in 16000-47999, random so that runs side by side rarely meet.
   ctld_port=$((16000 + RANDOM % 32000))
   cpus="$(nproc)"
-  memory_mb=$(($(awk '/^MemTotal:/ {print $2}' /proc/meminfo) / 1024))
+  # 90% of the memory: slurmd drains a node that has less than RealMemory by its own count.
+  memory_mb=$(($(awk '/^MemTotal:/ {print $2}' /proc/meminfo) * 9 / 10240))
   mkdir -p "$tmp/state" "$tmp/spool"
   # Addresses are given (127.0.0.1) so that the host name need not resolve.
   cat >"$tmp/slurm.conf" <<CONF

@@ -7,6 +7,9 @@ set_target_properties(kosei_python PROPERTIES OUTPUT_NAME kosei
                                               LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(kosei_python PRIVATE kosei_core)
 kosei_warnings(kosei_python)
+# kosei_dask (README "Dask"): a plain Python module next to the built one, so the same
+# PYTHONPATH imports both.
+configure_file(kosei_dask.py ${CMAKE_CURRENT_BINARY_DIR}/kosei_dask.py COPYONLY)
 
 # `cmake --install build [--prefix P] --component python` puts the module into
 # P/lib/pythonX.Y/<site>, where <site> is the last part of the interpreter's own platlib:
@@ -21,3 +24,4 @@ set(KOSEI_PYTHON_INSTALL_DIR
     "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/${kosei_site_name}"
     CACHE STRING "Where cmake --install puts the module kosei, relative to the prefix")
 install(TARGETS kosei_python LIBRARY DESTINATION ${KOSEI_PYTHON_INSTALL_DIR} COMPONENT python)
+install(FILES kosei_dask.py DESTINATION ${KOSEI_PYTHON_INSTALL_DIR} COMPONENT python)

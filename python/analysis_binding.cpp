@@ -133,10 +133,36 @@ void bind_analysis_class(py::module_& m) {
                                return out;
                              })
       .def_property_readonly(
+          "performer_speeds",
+          [](const py::object& s) {
+            py::list out;
+            for (const std::vector<double>& v : of(s).body.performer_speed)
+              out.append(view_of(s, v));
+            return out;
+          },
+          "Per performer, the normalised speed of the effectors whose sum is speed_curve, over "
+          "its own frames at the analysis rate fps (the paper's figure 7, before alignment).")
+      .def_property_readonly(
+          "timeline",
+          [](const py::object& s) {
+            const Timeline& t = of(s).timeline;
+            const py::ssize_t k = t.performers;
+            return read_only(py::array(py::dtype::of<int>(), {py::ssize_t{t.length()}, k},
+                                       {k * py::ssize_t{sizeof(int)}, py::ssize_t{sizeof(int)}},
+                                       t.frames.empty() ? nullptr : t.frames.data(), s));
+          },
+          "The common timeline as a read-only (steps, performers) int32 view: row t holds every "
+          "performer's frame at step t (the DTW paths merged; speed_curve, gaussians and "
+          "boundaries are in its steps).")
+      .def_property_readonly(
           "speed_curve", [](const py::object& s) { return view_of(s, of(s).body.speed_curve); },
           "The summed normalised speed per timeline step.")
       .def_property_readonly("gaussians",
                              [](const Analysis& a) { return gaussians_of(a.body.mixture); })
+      .def_property_readonly(
+          "background_level", [](const Analysis& a) { return a.body.mixture.background_level; },
+          "The mixture's constant floor b (speed_curve units): the fitted curve is b plus the sum "
+          "of amplitude * exp(-(t - centre)^2 / (2 sigma^2)) over the gaussians.")
       .def_property_readonly(
           "boundaries",
           [](const py::object& s) { return view_of(s, of(s).body.boundaries.position); },

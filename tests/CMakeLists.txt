@@ -89,6 +89,20 @@ if(KOSEI_BUILD_PYTHON)
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python_module PROPERTIES ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;KOSEI_CLI=$<TARGET_FILE:kosei-cli>;KOSEI_SHARED_DATA_DIR=${PROJECT_SOURCE_DIR}/../shared/data;PYTHONDONTWRITEBYTECODE=1")
+  # kosei_dask on a two-worker LocalCluster against kosei-cli batch (README "Dask"); exit 77
+  # (skipped) without dask.distributed or the shared data, a failure then with CI=true.
+  add_test(NAME python_dask
+           COMMAND ${Python_EXECUTABLE} test_dask.py
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_dask PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;KOSEI_CLI=$<TARGET_FILE:kosei-cli>;KOSEI_SHARED_DATA_DIR=${PROJECT_SOURCE_DIR}/../shared/data;PYTHONDONTWRITEBYTECODE=1")
+  # examples/analyse_folder.py headless on the wave takes and the walks: its PNGs and CSV.
+  add_test(NAME example_analyse_folder
+           COMMAND ${Python_EXECUTABLE} test_example.py
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(example_analyse_folder PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
+    ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;KOSEI_SHARED_DATA_DIR=${PROJECT_SOURCE_DIR}/../shared/data;PYTHONDONTWRITEBYTECODE=1")
   # cmake --install of the module into a temporary prefix, imported from there (README "Python").
   add_test(NAME python_install
            COMMAND ${Python_EXECUTABLE} -m unittest -v test_install

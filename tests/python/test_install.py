@@ -14,10 +14,12 @@ BUILD = os.environ["KOSEI_BUILD_DIR"]
 CMAKE = os.environ.get("KOSEI_CMAKE", "cmake")
 SITE = os.environ["KOSEI_PYTHON_INSTALL_DIR"]
 
-# Imports kosei, prints where from, and uses it (an SMPL motion written and read back).
+# Imports kosei and kosei_dask, prints where from, and uses kosei (an SMPL motion written and
+# read back).
 PROBE = """
-import os, sys, numpy as np, kosei
+import os, sys, numpy as np, kosei, kosei_dask
 print(os.path.realpath(kosei.__file__))
+print(os.path.realpath(kosei_dask.__file__))
 m = kosei.smpl_motion(np.zeros((3, 72)), np.zeros((3, 3)), 30.0)
 path = os.path.join(sys.argv[1], "probe.bvh")
 m.save(path)
@@ -31,13 +33,15 @@ class InstallTest(unittest.TestCase):
             subprocess.run([CMAKE, "--install", BUILD, "--prefix", prefix, "--component",
                             "python"], check=True, capture_output=True)
             site = os.path.join(prefix, SITE)
-            installed = [n for n in os.listdir(site) if n.startswith("kosei")]
-            self.assertEqual(len(installed), 1, installed)
+            installed = sorted(n for n in os.listdir(site) if n.startswith("kosei"))
+            self.assertEqual(len(installed), 2, installed)
+            self.assertTrue(installed[0].startswith("kosei."), installed)  # the extension
+            self.assertEqual(installed[1], "kosei_dask.py")
             env = dict(os.environ, PYTHONPATH=site, PYTHONDONTWRITEBYTECODE="1")
             done = subprocess.run([sys.executable, "-c", PROBE, prefix], cwd=prefix, env=env,
                                   check=True, capture_output=True, text=True)
-            where = done.stdout.strip()
-            self.assertEqual(where, os.path.realpath(os.path.join(site, installed[0])))
+            where = done.stdout.split()
+            self.assertEqual(where, [os.path.realpath(os.path.join(site, n)) for n in installed])
 
 
 if __name__ == "__main__":

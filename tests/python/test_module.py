@@ -142,6 +142,22 @@ class AnalysisTest(unittest.TestCase):
                           effector="right_hand", alpha=0.3)
         self.assertEqual(json.loads(a.to_json()), cli)
 
+    def test_timeline_and_performer_speeds_make_the_speed_curve(self):
+        require(WAVE)
+        a = kosei.analyze([kosei.load(p) for p in WAVE], names=WAVE, reference=1)
+        cli = cli_json(*WAVE, "--reference", "1")
+        t = a.timeline
+        self.assertEqual((t.dtype, t.shape), (np.int32, (len(a.speed_curve), 3)))
+        self.assertFalse(t.flags.writeable)
+        self.assertTrue(np.all(np.diff(t, axis=0) >= 0))  # every performer's frames advance
+        self.assertEqual(t[0].tolist(), [0, 0, 0])
+        speeds = a.performer_speeds
+        self.assertEqual(t[-1].tolist(), [len(s) - 1 for s in speeds])
+        summed = sum(speeds[k][t[:, k]] for k in range(3))
+        np.testing.assert_array_equal(summed, a.speed_curve)
+        self.assertEqual(a.background_level, cli["background_level"])
+        self.assertGreater(a.background_level, 0.0)
+
     def test_views_outlive_the_analysis_object(self):
         require(WAVE[:2])
         curve = kosei.analyze([kosei.load(p) for p in WAVE[:2]]).speed_curve

@@ -1,0 +1,201 @@
+"""A kosei batch manifest run on dask.distributed: one Dask task per manifest task.
+
+Every Dask task runs ``kosei-cli batch MANIFEST -o OUTDIR --task I`` in a child process, the same
+task runner as a single-process ``kosei-cli batch MANIFEST -o OUTDIR`` (README "Corpus batches"):
+the results are the same bytes, each task writes only its own folder ``OUTDIR/<id>/`` (its files
+atomically, its record ``task.json`` last), a finished task is skipped when the manifest is run
+again, and a failed task is recorded without stopping the others. Dask only decides where and when
+each task runs; a task that Dask runs twice (a worker lost and its task rescheduled) does no harm.
+
+    from dask.distributed import Client, LocalCluster
+    import kosei_dask
+    with LocalCluster(n_workers=2, threads_per_worker=1) as cluster, Client(cluster) as client:
+        results = kosei_dask.run_manifest("waves.jsonl", "runs/waves", client)
+    failed = [r.id for r in results if r.status != "ok"]
+
+On a cluster (``Client("tcp://scheduler:8786")``) every worker needs this module on its Python
+path, ``kosei-cli`` (the ``kosei_cli`` argument, or ``KOSEI_CLI`` / ``PATH`` on the worker), and
+the manifest, its input files and OUTDIR at the same paths as the client (a shared file system):
+the paths are made absolute on the client and sent as they are.
+
+Only the standard library is imported here; ``run_manifest`` takes any object with Dask's
+``Client.submit`` and ``Client.gather``.
+"""
+import dataclasses
+import json
+import os
+import shutil
+import socket
+import tempfile
+import time
+import uuid
+
+__all__ = ["ManifestTask", "TaskResult", "read_manifest", "locate_cli", "run_task",
+           "run_manifest"]
+
+RECORD_NAME = "task.json"
+
+
+@dataclasses.dataclass(frozen=True)
+class ManifestTask:
+    """One task of a manifest: its index (counting from 0 over the non-blank lines, as
+    ``kosei-cli batch --task`` counts), its ``id`` (its folder's name under OUTDIR) and its line
+    number in the file (from 1)."""
+    index: int
+    id: str
+    line: int
+
+
+@dataclasses.dataclass
+class TaskResult:
+    """What one run of one manifest task did.
+
+    ``run``: ``"done"`` (ran and succeeded), ``"skipped"`` (finished earlier, not run again) or
+    ``"failed"``, as ``kosei-cli batch`` counted it. ``status``: the task's record's ``status``
+    (``"ok"`` or ``"failed"``), or ``"no record"`` when kosei-cli wrote none (a manifest it
+    refused as a whole, for example). ``error``: the record's error (``FILE:LINE: message``), or
+    kosei-cli's standard error when there is no record, ``""`` when the task is ok. ``record``:
+    ``OUTDIR/<id>/task.json`` as a dict (None when absent). ``returncode``: kosei-cli's exit code.
+    ``wall_s``: the child process's wall time, start-up included. ``max_rss_kb``: that process's
+    peak resident memory in KiB (``wait4()``'s ``ru_maxrss``), the memory the task needed.
+    ``worker``: ``host:pid`` of the process that ran it.
+    """
+    index: int
+    id: str
+    run: str
+    status: str
+    error: str
+    record: dict
+    returncode: int
+    wall_s: float
+    max_rss_kb: int
+    worker: str
+
+
+def read_manifest(manifest):
+    """The tasks of the manifest file ``manifest`` in order, as ``ManifestTask`` values.
+
+    Lines holding only white space are not tasks. Reads only each line's ``id``; everything else
+    is checked by kosei-cli when the task runs. Raises ``ValueError`` naming ``FILE:LINE`` for a
+    line that is not a JSON object with a string ``id``, and ``OSError`` when the file cannot be
+    read.
+    """
+    tasks = []
+    with open(manifest, encoding="utf-8") as f:
+        for number, text in enumerate(f, start=1):
+            if not text.strip():
+                continue
+            try:
+                entry = json.loads(text)
+            except json.JSONDecodeError as e:
+                raise ValueError("%s:%d: not JSON: %s" % (manifest, number, e)) from None
+            if not isinstance(entry, dict) or not isinstance(entry.get("id"), str):
+                raise ValueError("%s:%d: a task needs a string \"id\"" % (manifest, number))
+            tasks.append(ManifestTask(len(tasks), entry["id"], number))
+    return tasks
+
+
+def locate_cli(kosei_cli=None):
+    """The absolute path of the kosei-cli executable: ``kosei_cli`` when given, else the
+    environment variable ``KOSEI_CLI``, else ``kosei-cli`` on ``PATH``. Raises
+    ``FileNotFoundError`` when that is not an executable file."""
+    name = kosei_cli or os.environ.get("KOSEI_CLI") or "kosei-cli"
+    path = shutil.which(name)
+    if path is None:
+        raise FileNotFoundError("kosei-cli not found (as '%s'): pass kosei_cli or set KOSEI_CLI"
+                                % name)
+    return os.path.abspath(path)
+
+
+def _run_child(argv):
+    """Runs ``argv`` (argv[0] an absolute path) with stdin from /dev/null; returns (exit code,
+    stdout, stderr, peak RSS in KiB of that child alone, wall seconds)."""
+    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
+        actions = [(os.POSIX_SPAWN_OPEN, 0, os.devnull, os.O_RDONLY, 0),
+                   (os.POSIX_SPAWN_DUP2, out.fileno(), 1),
+                   (os.POSIX_SPAWN_DUP2, err.fileno(), 2)]
+        start = time.monotonic()
+        pid = os.posix_spawn(argv[0], argv, os.environ, file_actions=actions)
+        _, wait_status, usage = os.wait4(pid, 0)
+        wall = time.monotonic() - start
+        out.seek(0)
+        err.seek(0)
+        return (os.waitstatus_to_exitcode(wait_status), out.read().decode("utf-8", "replace"),
+                err.read().decode("utf-8", "replace"), usage.ru_maxrss, wall)
+
+
+def _read_record(path):
+    try:
+        with open(path, encoding="utf-8") as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
+
+
+def run_task(manifest, outdir, index, task_id, kosei_cli=None):
+    """Runs task ``index`` (whose id is ``task_id``) of ``manifest`` into ``outdir/<task_id>/``
+    with ``kosei-cli batch manifest -o outdir --task index`` (kosei-cli located by
+    ``locate_cli(kosei_cli)`` in this process) and returns a ``TaskResult``.
+
+    A task that fails, or that kosei-cli refuses, is a result with ``run == "failed"``, never an
+    exception; only a kosei-cli that cannot be found or started raises (``OSError``). This is the
+    function each Dask task calls; it also runs on its own, without Dask.
+    """
+    cli = locate_cli(kosei_cli)
+    code, out, err, rss, wall = _run_child([cli, "batch", manifest, "-o", outdir, "--task",
+                                            str(index)])
+    try:
+        totals = json.loads(out.strip().splitlines()[-1])
+    except (IndexError, ValueError):
+        totals = {}
+    if totals.get("selected") != 1:
+        # kosei-cli refused the command line or the manifest before reaching the task: any
+        # record in the task's folder is not from this run.
+        return TaskResult(index, task_id, "failed", "no record", err.strip(), None, code, wall,
+                          rss, _worker_name())
+    run = "done" if totals.get("done") else "skipped" if totals.get("skipped") else "failed"
+    record = _read_record(os.path.join(outdir, task_id, RECORD_NAME))
+    if record is None or record.get("index") != index:
+        status, error, record = "no record", err.strip(), None
+    else:
+        status, error = record.get("status", ""), record.get("error", "")
+    return TaskResult(index, task_id, run, status, error, record, code, wall, rss,
+                      _worker_name())
+
+
+def _worker_name():
+    return "%s:%d" % (socket.gethostname(), os.getpid())
+
+
+def run_manifest(manifest, outdir, client, kosei_cli=None, indices=None):
+    """Runs the tasks of the manifest file ``manifest`` into ``outdir`` on the Dask ``client``,
+    one Dask task (``run_task``) per manifest task, and returns their ``TaskResult`` values in
+    manifest order once all have finished.
+
+    ``indices``: the task indices to run (default: every task); an index beyond the end raises
+    ``IndexError`` before anything is submitted. ``kosei_cli``: the executable's path on the
+    workers (default: ``KOSEI_CLI`` or ``PATH`` there). ``manifest`` and ``outdir`` are made
+    absolute here; ``outdir`` is created. Finished tasks come back ``run == "skipped"``; failed
+    tasks are results, not exceptions. A worker that cannot start kosei-cli raises its error here.
+    The manifest and the task files are never written; only ``outdir/<id>/`` folders are.
+    """
+    manifest = os.path.abspath(manifest)
+    outdir = os.path.abspath(outdir)
+    tasks = read_manifest(manifest)
+    if indices is None:
+        chosen = tasks
+    else:
+        chosen = []
+        for i in indices:
+            if not 0 <= i < len(tasks):
+                raise IndexError("task %d is beyond the end: %s has %d tasks"
+                                 % (i, manifest, len(tasks)))
+            chosen.append(tasks[i])
+    os.makedirs(outdir, exist_ok=True)
+    # Unique keys: a second run of the same manifest must run again (kosei-cli decides what to
+    # skip), not return results Dask still holds from the first.
+    run_key = uuid.uuid4().hex[:12]
+    futures = [client.submit(run_task, manifest, outdir, t.index, t.id, kosei_cli,
+                             key="kosei-task-%s-%d-%s" % (run_key, t.index, t.id))
+               for t in chosen]
+    return client.gather(futures)

@@ -30,8 +30,8 @@ import tempfile
 import time
 import uuid
 
-__all__ = ["ManifestTask", "TaskResult", "read_manifest", "locate_cli", "run_task",
-           "run_manifest"]
+__all__ = ["ManifestTask", "TaskResult", "read_manifest", "locate_cli", "run_process",
+           "run_task", "run_manifest"]
 
 RECORD_NAME = "task.json"
 
@@ -107,9 +107,11 @@ def locate_cli(kosei_cli=None):
     return os.path.abspath(path)
 
 
-def _run_child(argv):
-    """Runs ``argv`` (argv[0] an absolute path) with stdin from /dev/null; returns (exit code,
-    stdout, stderr, peak RSS in KiB of that child alone, wall seconds)."""
+def run_process(argv):
+    """Runs ``argv`` (``argv[0]`` an executable's path) in a child process with this process's
+    environment and stdin from /dev/null, waits for it and returns (exit code, stdout, stderr,
+    the child's own peak resident memory in KiB from ``wait4()``, wall seconds). Raises
+    ``OSError`` when it cannot be started."""
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
         actions = [(os.POSIX_SPAWN_OPEN, 0, os.devnull, os.O_RDONLY, 0),
                    (os.POSIX_SPAWN_DUP2, out.fileno(), 1),
@@ -142,7 +144,7 @@ def run_task(manifest, outdir, index, task_id, kosei_cli=None):
     function each Dask task calls; it also runs on its own, without Dask.
     """
     cli = locate_cli(kosei_cli)
-    code, out, err, rss, wall = _run_child([cli, "batch", manifest, "-o", outdir, "--task",
+    code, out, err, rss, wall = run_process([cli, "batch", manifest, "-o", outdir, "--task",
                                             str(index)])
     try:
         totals = json.loads(out.strip().splitlines()[-1])

@@ -40,6 +40,11 @@ if len(WALKS) != 3 or not all(os.path.exists(p) for p in WAVES):
 import kosei_dask  # noqa: E402  (after the checks above)
 
 
+def read_lines(path):
+    with open(path) as f:
+        return f.read().splitlines()
+
+
 def write_manifest(folder):
     """Every pair of the three walks, every pair of three wave takes and one task whose second
     input does not exist (7 tasks, the missing one in the middle)."""
@@ -51,7 +56,7 @@ def write_manifest(folder):
     missing = json.dumps({"id": "walk--missing", "command": "analyze",
                           "inputs": [WALKS[0], os.path.join(folder, "no-such-take.bvh")],
                           "args": []})
-    lines = open(walks).read().splitlines() + [missing] + open(waves).read().splitlines()
+    lines = read_lines(walks) + [missing] + read_lines(waves)
     manifest = os.path.join(folder, "corpus.jsonl")
     with open(manifest, "w") as f:
         f.write("\n".join(lines) + "\n\n")  # a blank line at the end is not a task
@@ -137,9 +142,9 @@ class DaskTest(unittest.TestCase):
 
     def test_a_manifest_kosei_cli_refuses_fails_every_task_without_a_record(self):
         bad = os.path.join(self.tmp.name, "duplicate.jsonl")
-        line = open(self.manifest).readline()
+        line = read_lines(self.manifest)[0]
         with open(bad, "w") as f:
-            f.write(line + line)  # the same id twice: kosei-cli refuses the whole manifest
+            f.write(line + "\n" + line + "\n")  # the same id twice: kosei-cli refuses the whole manifest
         results = kosei_dask.run_manifest(bad, os.path.join(self.tmp.name, "dup"), self.client,
                                           CLI)
         self.assertEqual([(r.run, r.status) for r in results], [("failed", "no record")] * 2)

@@ -1,0 +1,158 @@
+"""Corpus throughput and memory of kosei-cli batch, in one process and on two Dask workers.
+
+    PYTHONPATH=build/python /usr/bin/python3 bench/corpus_throughput.py \\
+        --kosei-cli build/cli/kosei-cli --data ../shared/data [--workers 2] [--memory-seconds 120]
+
+Not a test (README "Performance"). The corpus is every pair of the eleven Bandai wave takes (55)
+plus every pair of the three walks (3): 58 analyze tasks, made by ``kosei-cli manifest pairs``.
+
+1. Throughput: the corpus run by one ``kosei-cli batch`` process, then by ``kosei_dask`` on a
+   LocalCluster of --workers single-threaded worker processes (one ``kosei-cli batch --task I``
+   process per task), each into a fresh folder; tasks per second, per core, and the scaling.
+2. Memory: the peak resident memory (``wait4()``'s ``ru_maxrss``) of every single-task process of
+   the Dask run (one pair's analysis: the largest is the figure to compare with), and of one
+   ``kosei-cli batch`` process running a manifest of the corpus repeated with distinct ids up to
+   1,000 tasks, or as many as --memory-seconds allow at the measured single-process rate.
+
+Prints a summary and, last, one JSON line with every figure. Temporary files only; the data is
+read, never written.
+"""
+import argparse
+import json
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+
+import kosei_dask
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--kosei-cli", default=os.environ.get("KOSEI_CLI", "build/cli/kosei-cli"))
+    p.add_argument("--data", default=os.environ.get("KOSEI_SHARED_DATA_DIR", "../shared/data"))
+    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--memory-tasks", type=int, default=1000,
+                   help="tasks of the repeated manifest at most (default 1000)")
+    p.add_argument("--memory-seconds", type=float, default=120.0,
+                   help="fewer tasks when 1,000 would take longer than this at the measured rate")
+    return p.parse_args(argv)
+
+
+def corpus_manifest(cli, data, folder):
+    """Writes folder/corpus.jsonl (55 wave pairs + 3 walk pairs); returns its path."""
+    bandai = os.path.join(data, "bandai-styles")
+    waves = os.path.join(bandai, "wave-both-hands")
+    walks = sorted(os.path.join(bandai, n) for n in os.listdir(bandai)
+                   if n.startswith("dataset-2_walk_") and n.endswith(".bvh"))
+    lines = []
+    for name, inputs in (("waves", [waves]), ("walks", walks)):
+        part = os.path.join(folder, name + ".jsonl")
+        subprocess.run([cli, "manifest", "pairs", *inputs, "-o", part], check=True,
+                       capture_output=True)
+        with open(part) as f:
+            lines += [line for line in f.read().splitlines() if line.strip()]
+    path = os.path.join(folder, "corpus.jsonl")
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    return path, lines
+
+
+def repeated_manifest(lines, count, folder):
+    """`count` tasks: the corpus lines repeated, each copy's ids suffixed -rN."""
+    out = []
+    for n in range(count):
+        task = json.loads(lines[n % len(lines)])
+        task["id"] += "-r%d" % (n // len(lines))
+        out.append(json.dumps(task))
+    path = os.path.join(folder, "repeated.jsonl")
+    with open(path, "w") as f:
+        f.write("\n".join(out) + "\n")
+    return path
+
+
+def run_batch(cli, manifest, outdir):
+    """One kosei-cli batch process over the whole manifest: (wall s, peak RSS KiB, totals)."""
+    code, out, err, rss, wall = kosei_dask.run_process([cli, "batch", manifest, "-o", outdir])
+    if code != 0:
+        raise RuntimeError("kosei-cli batch failed (%d): %s" % (code, err[-2000:]))
+    return wall, rss, json.loads(out.strip().splitlines()[-1])
+
+
+def worker_peak_rss_kb():
+    """The calling process's own peak RSS in KiB (run on each Dask worker)."""
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+
+
+def run_dask(cli, manifest, outdir, workers):
+    """The manifest on a fresh LocalCluster: (wall s, results, {worker: its own peak RSS KiB})."""
+    from dask.distributed import Client, LocalCluster
+    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                      dashboard_address=None) as cluster, Client(cluster) as client:
+        client.wait_for_workers(workers)
+        start = time.monotonic()
+        results = kosei_dask.run_manifest(manifest, outdir, client, cli)
+        wall = time.monotonic() - start
+        worker_rss = client.run(worker_peak_rss_kb)
+    failed = [r.id for r in results if r.run != "done"]
+    if failed:
+        raise RuntimeError("Dask run: tasks not done: %s" % failed)
+    return wall, results, worker_rss
+
+
+def main(argv):
+    args = parse_args(argv)
+    cli = kosei_dask.locate_cli(args.kosei_cli)
+    report = {"date_utc": time.strftime("%Y-%m-%d %H:%M", time.gmtime()),
+              "load_average_1min_before": os.getloadavg()[0], "cores": os.cpu_count()}
+    with tempfile.TemporaryDirectory() as tmp:
+        manifest, lines = corpus_manifest(cli, args.data, tmp)
+        tasks = len(lines)
+        wall1, rss1, totals = run_batch(cli, manifest, os.path.join(tmp, "single"))
+        assert totals["done"] == tasks, totals
+        wall2, results, worker_rss = run_dask(cli, manifest, os.path.join(tmp, "dask"),
+                                              args.workers)
+        single_rate, dask_rate = tasks / wall1, tasks / wall2
+        task_rss = sorted(r.max_rss_kb for r in results)
+        report.update({
+            "tasks": tasks,
+            "single_wall_s": round(wall1, 3), "single_tasks_per_s": round(single_rate, 2),
+            "single_peak_rss_kb": rss1,
+            "dask_workers": args.workers, "dask_wall_s": round(wall2, 3),
+            "dask_tasks_per_s": round(dask_rate, 2),
+            "dask_tasks_per_s_per_core": round(dask_rate / args.workers, 2),
+            "scaling": round(dask_rate / single_rate, 2),
+            "task_peak_rss_kb_median": task_rss[len(task_rss) // 2],
+            "task_peak_rss_kb_max": task_rss[-1],
+            "dask_worker_process_peak_rss_kb": sorted(worker_rss.values()),
+        })
+        count = max(tasks, min(args.memory_tasks, int(single_rate * args.memory_seconds)))
+        repeated = repeated_manifest(lines, count, tmp)
+        wall3, rss3, totals = run_batch(cli, repeated, os.path.join(tmp, "repeated"))
+        assert totals["done"] == count, totals
+        report.update({"memory_tasks": count, "memory_wall_s": round(wall3, 3),
+                       "memory_peak_rss_kb": rss3,
+                       "memory_peak_over_one_task": round(rss3 / task_rss[-1], 3)})
+    report["load_average_1min_after"] = os.getloadavg()[0]
+    r = report
+    print("corpus: %d tasks (55 wave pairs + 3 walk pairs), %d cores, load %.1f -> %.1f"
+          % (r["tasks"], r["cores"], r["load_average_1min_before"], r["load_average_1min_after"]))
+    print("one kosei-cli batch process: %.2f s, %.1f tasks/s (one core), peak RSS %d KiB"
+          % (r["single_wall_s"], r["single_tasks_per_s"], r["single_peak_rss_kb"]))
+    print("Dask, %d workers: %.2f s, %.1f tasks/s = %.1f per core; scaling %.2fx"
+          % (r["dask_workers"], r["dask_wall_s"], r["dask_tasks_per_s"],
+             r["dask_tasks_per_s_per_core"], r["scaling"]))
+    print("one task's process: peak RSS median %d KiB, max %d KiB; Dask worker processes %s KiB"
+          % (r["task_peak_rss_kb_median"], r["task_peak_rss_kb_max"],
+             r["dask_worker_process_peak_rss_kb"]))
+    print("%d tasks in one kosei-cli batch process: %.1f s, peak RSS %d KiB = %.2f x one task's"
+          % (r["memory_tasks"], r["memory_wall_s"], r["memory_peak_rss_kb"],
+             r["memory_peak_over_one_task"]))
+    print(json.dumps(report))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

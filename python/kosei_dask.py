@@ -26,12 +26,12 @@ import json
 import os
 import shutil
 import socket
-import tempfile
+import subprocess
 import time
 import uuid
 
-__all__ = ["ManifestTask", "TaskResult", "read_manifest", "locate_cli", "run_process",
-           "run_task", "run_manifest"]
+__all__ = ["ManifestTask", "TaskResult", "read_manifest", "locate_cli", "run_task",
+           "run_manifest"]
 
 RECORD_NAME = "task.json"
 
@@ -56,9 +56,8 @@ class TaskResult:
     refused as a whole, for example). ``error``: the record's error (``FILE:LINE: message``), or
     kosei-cli's standard error when there is no record, ``""`` when the task is ok. ``record``:
     ``OUTDIR/<id>/task.json`` as a dict (None when absent). ``returncode``: kosei-cli's exit code.
-    ``wall_s``: the child process's wall time, start-up included. ``max_rss_kb``: that process's
-    peak resident memory in KiB (``wait4()``'s ``ru_maxrss``), the memory the task needed.
-    ``worker``: ``host:pid`` of the process that ran it.
+    ``wall_s``: the kosei-cli process's wall time, start-up included. ``worker``: ``host:pid`` of
+    the process that ran it.
     """
     index: int
     id: str
@@ -68,7 +67,6 @@ class TaskResult:
     record: dict
     returncode: int
     wall_s: float
-    max_rss_kb: int
     worker: str
 
 
@@ -107,25 +105,6 @@ def locate_cli(kosei_cli=None):
     return os.path.abspath(path)
 
 
-def run_process(argv):
-    """Runs ``argv`` (``argv[0]`` an executable's path) in a child process with this process's
-    environment and stdin from /dev/null, waits for it and returns (exit code, stdout, stderr,
-    the child's own peak resident memory in KiB from ``wait4()``, wall seconds). Raises
-    ``OSError`` when it cannot be started."""
-    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
-        actions = [(os.POSIX_SPAWN_OPEN, 0, os.devnull, os.O_RDONLY, 0),
-                   (os.POSIX_SPAWN_DUP2, out.fileno(), 1),
-                   (os.POSIX_SPAWN_DUP2, err.fileno(), 2)]
-        start = time.monotonic()
-        pid = os.posix_spawn(argv[0], argv, os.environ, file_actions=actions)
-        _, wait_status, usage = os.wait4(pid, 0)
-        wall = time.monotonic() - start
-        out.seek(0)
-        err.seek(0)
-        return (os.waitstatus_to_exitcode(wait_status), out.read().decode("utf-8", "replace"),
-                err.read().decode("utf-8", "replace"), usage.ru_maxrss, wall)
-
-
 def _read_record(path):
     try:
         with open(path, encoding="utf-8") as f:
@@ -144,8 +123,12 @@ def run_task(manifest, outdir, index, task_id, kosei_cli=None):
     function each Dask task calls; it also runs on its own, without Dask.
     """
     cli = locate_cli(kosei_cli)
-    code, out, err, rss, wall = run_process([cli, "batch", manifest, "-o", outdir, "--task",
-                                            str(index)])
+    start = time.monotonic()
+    done = subprocess.run([cli, "batch", manifest, "-o", outdir, "--task", str(index)],
+                          stdin=subprocess.DEVNULL, capture_output=True, text=True,
+                          errors="replace")
+    wall = time.monotonic() - start
+    code, out, err = done.returncode, done.stdout, done.stderr
     try:
         totals = json.loads(out.strip().splitlines()[-1])
     except (IndexError, ValueError):
@@ -154,15 +137,14 @@ def run_task(manifest, outdir, index, task_id, kosei_cli=None):
         # kosei-cli refused the command line or the manifest before reaching the task: any
         # record in the task's folder is not from this run.
         return TaskResult(index, task_id, "failed", "no record", err.strip(), None, code, wall,
-                          rss, _worker_name())
+                          _worker_name())
     run = "done" if totals.get("done") else "skipped" if totals.get("skipped") else "failed"
     record = _read_record(os.path.join(outdir, task_id, RECORD_NAME))
     if record is None or record.get("index") != index:
         status, error, record = "no record", err.strip(), None
     else:
         status, error = record.get("status", ""), record.get("error", "")
-    return TaskResult(index, task_id, run, status, error, record, code, wall, rss,
-                      _worker_name())
+    return TaskResult(index, task_id, run, status, error, record, code, wall, _worker_name())
 
 
 def _worker_name():

@@ -114,7 +114,7 @@ class DaskTest(unittest.TestCase):
             self.assertEqual(r.record["status"], "ok")
             self.assertEqual(r.record["id"], r.id)
             self.assertGreater(r.record["figures"]["segment_count"], 0)
-            self.assertGreater(r.max_rss_kb, 1000)  # a real process's peak, in KiB
+            self.assertGreater(r.wall_s, 0.0)
 
     def test_both_workers_ran_tasks(self):
         self.assertEqual(len({r.worker for r in self.first}), 2)

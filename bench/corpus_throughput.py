@@ -9,10 +9,14 @@ plus every pair of the three walks (3): 58 analyze tasks, made by ``kosei-cli ma
 1. Throughput: the corpus run by one ``kosei-cli batch`` process, then by ``kosei_dask`` on a
    LocalCluster of --workers single-threaded worker processes (one ``kosei-cli batch --task I``
    process per task), each into a fresh folder; tasks per second, per core, and the scaling.
-2. Memory: the peak resident memory (``wait4()``'s ``ru_maxrss``) of every single-task process of
-   the Dask run (one pair's analysis: the largest is the figure to compare with), and of one
-   ``kosei-cli batch`` process running a manifest of the corpus repeated with distinct ids up to
-   1,000 tasks, or as many as --memory-seconds allow at the measured single-process rate.
+2. Memory: peak resident memory from GNU time (``/usr/bin/time -f %M``, Debian package time:
+   its own ~1 MiB is below anything measured; ``ru_maxrss`` read in Python would include the
+   spawning interpreter's memory, which Linux carries across exec) of ``kosei-cli batch --task I``
+   for every task (one pair's analysis: the largest is the figure to compare with) and of one
+   ``kosei-cli batch`` process over a manifest of the corpus repeated with distinct ids, up to
+   --memory-tasks (1,000) or as many as --memory-seconds allow at the measured Dask rate; then the
+   same manifest on the Dask workers, with every worker process's own peak (VmHWM) before and after:
+   a worker holds one kosei-cli process at a time, so its memory does not grow with the tasks.
 
 Prints a summary and, last, one JSON line with every figure. Temporary files only; the data is
 read, never written.
@@ -20,13 +24,14 @@ read, never written.
 import argparse
 import json
 import os
-import resource
 import subprocess
 import sys
 import tempfile
 import time
 
 import kosei_dask
+
+GNU_TIME = "/usr/bin/time"
 
 
 def parse_args(argv):
@@ -36,8 +41,8 @@ def parse_args(argv):
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--memory-tasks", type=int, default=1000,
                    help="tasks of the repeated manifest at most (default 1000)")
-    p.add_argument("--memory-seconds", type=float, default=120.0,
-                   help="fewer tasks when 1,000 would take longer than this at the measured rate")
+    p.add_argument("--memory-seconds", type=float, default=90.0,
+                   help="fewer tasks when --memory-tasks would take longer than this on Dask")
     return p.parse_args(argv)
 
 
@@ -73,70 +78,82 @@ def repeated_manifest(lines, count, folder):
     return path
 
 
-def run_batch(cli, manifest, outdir):
-    """One kosei-cli batch process over the whole manifest: (wall s, peak RSS KiB, totals)."""
-    code, out, err, rss, wall = kosei_dask.run_process([cli, "batch", manifest, "-o", outdir])
-    if code != 0:
-        raise RuntimeError("kosei-cli batch failed (%d): %s" % (code, err[-2000:]))
-    return wall, rss, json.loads(out.strip().splitlines()[-1])
+def run_batch(cli, manifest, outdir, *task):
+    """One kosei-cli batch process (optionally --task I) under GNU time:
+    (wall s, peak RSS KiB, the batch's totals)."""
+    cmd = [GNU_TIME, "-f", "peak_rss_kb %M", cli, "batch", manifest, "-o", outdir, *task]
+    start = time.monotonic()
+    done = subprocess.run(cmd, capture_output=True, text=True)
+    wall = time.monotonic() - start
+    if done.returncode != 0:
+        raise RuntimeError("kosei-cli batch failed (%d): %s" % (done.returncode,
+                                                                 done.stderr[-2000:]))
+    peak = int(done.stderr.strip().splitlines()[-1].split()[-1])
+    return wall, peak, json.loads(done.stdout.strip().splitlines()[-1])
 
 
-def worker_peak_rss_kb():
-    """The calling process's own peak RSS in KiB (run on each Dask worker)."""
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+def own_peak_rss_kb():
+    """The calling process's own peak resident memory (VmHWM) in KiB, run on each worker."""
+    with open("/proc/self/status") as f:
+        return int(f.read().split("VmHWM:")[1].split()[0])
 
 
-def run_dask(cli, manifest, outdir, workers):
-    """The manifest on a fresh LocalCluster: (wall s, results, {worker: its own peak RSS KiB})."""
-    from dask.distributed import Client, LocalCluster
-    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                      dashboard_address=None) as cluster, Client(cluster) as client:
-        client.wait_for_workers(workers)
-        start = time.monotonic()
-        results = kosei_dask.run_manifest(manifest, outdir, client, cli)
-        wall = time.monotonic() - start
-        worker_rss = client.run(worker_peak_rss_kb)
+def run_dask(client, cli, manifest, outdir):
+    """The manifest on the client's workers: (wall s, results); every task must be done."""
+    start = time.monotonic()
+    results = kosei_dask.run_manifest(manifest, outdir, client, cli)
+    wall = time.monotonic() - start
     failed = [r.id for r in results if r.run != "done"]
     if failed:
         raise RuntimeError("Dask run: tasks not done: %s" % failed)
-    return wall, results, worker_rss
+    return wall, results
 
 
 def main(argv):
     args = parse_args(argv)
     cli = kosei_dask.locate_cli(args.kosei_cli)
-    report = {"date_utc": time.strftime("%Y-%m-%d %H:%M", time.gmtime()),
-              "load_average_1min_before": os.getloadavg()[0], "cores": os.cpu_count()}
-    with tempfile.TemporaryDirectory() as tmp:
+    if not os.access(GNU_TIME, os.X_OK):
+        sys.exit("corpus_throughput: needs GNU time at %s (Debian package time)" % GNU_TIME)
+    from dask.distributed import Client, LocalCluster
+    r = {"date_utc": time.strftime("%Y-%m-%d %H:%M", time.gmtime()),
+         "load_average_1min_before": os.getloadavg()[0], "cores": os.cpu_count()}
+    with tempfile.TemporaryDirectory() as tmp, \
+            LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
+                         dashboard_address=None) as cluster, Client(cluster) as client:
+        client.wait_for_workers(args.workers)
         manifest, lines = corpus_manifest(cli, args.data, tmp)
         tasks = len(lines)
         wall1, rss1, totals = run_batch(cli, manifest, os.path.join(tmp, "single"))
         assert totals["done"] == tasks, totals
-        wall2, results, worker_rss = run_dask(cli, manifest, os.path.join(tmp, "dask"),
-                                              args.workers)
+        workers_idle = sorted(client.run(own_peak_rss_kb).values())
+        wall2, _ = run_dask(client, cli, manifest, os.path.join(tmp, "dask"))
         single_rate, dask_rate = tasks / wall1, tasks / wall2
-        task_rss = sorted(r.max_rss_kb for r in results)
-        report.update({
-            "tasks": tasks,
-            "single_wall_s": round(wall1, 3), "single_tasks_per_s": round(single_rate, 2),
-            "single_peak_rss_kb": rss1,
-            "dask_workers": args.workers, "dask_wall_s": round(wall2, 3),
-            "dask_tasks_per_s": round(dask_rate, 2),
-            "dask_tasks_per_s_per_core": round(dask_rate / args.workers, 2),
-            "scaling": round(dask_rate / single_rate, 2),
-            "task_peak_rss_kb_median": task_rss[len(task_rss) // 2],
-            "task_peak_rss_kb_max": task_rss[-1],
-            "dask_worker_process_peak_rss_kb": sorted(worker_rss.values()),
-        })
-        count = max(tasks, min(args.memory_tasks, int(single_rate * args.memory_seconds)))
+        r.update({"tasks": tasks, "single_wall_s": round(wall1, 3),
+                  "single_tasks_per_s": round(single_rate, 2), "single_peak_rss_kb": rss1,
+                  "dask_workers": args.workers, "dask_wall_s": round(wall2, 3),
+                  "dask_tasks_per_s": round(dask_rate, 2),
+                  "dask_tasks_per_s_per_core": round(dask_rate / args.workers, 2),
+                  "scaling": round(dask_rate / single_rate, 2)})
+
+        task_rss = sorted(run_batch(cli, manifest, os.path.join(tmp, "one"), "--task", str(i))[1]
+                          for i in range(tasks))
+        count = max(tasks, min(args.memory_tasks, int(dask_rate * args.memory_seconds)))
         repeated = repeated_manifest(lines, count, tmp)
         wall3, rss3, totals = run_batch(cli, repeated, os.path.join(tmp, "repeated"))
         assert totals["done"] == count, totals
-        report.update({"memory_tasks": count, "memory_wall_s": round(wall3, 3),
-                       "memory_peak_rss_kb": rss3,
-                       "memory_peak_over_one_task": round(rss3 / task_rss[-1], 3)})
-    report["load_average_1min_after"] = os.getloadavg()[0]
-    r = report
+        workers_after_corpus = sorted(client.run(own_peak_rss_kb).values())
+        wall4, _ = run_dask(client, cli, repeated, os.path.join(tmp, "repeated-dask"))
+        workers_after = sorted(client.run(own_peak_rss_kb).values())
+        r.update({"task_peak_rss_kb_median": task_rss[len(task_rss) // 2],
+                  "task_peak_rss_kb_max": task_rss[-1],
+                  "memory_tasks": count, "memory_single_wall_s": round(wall3, 3),
+                  "memory_single_peak_rss_kb": rss3,
+                  "memory_single_peak_over_one_task": round(rss3 / task_rss[-1], 3),
+                  "memory_dask_wall_s": round(wall4, 3),
+                  "worker_peak_rss_kb_idle": workers_idle,
+                  "worker_peak_rss_kb_after_corpus": workers_after_corpus,
+                  "worker_peak_rss_kb_after_repeated": workers_after})
+    r["load_average_1min_after"] = os.getloadavg()[0]
     print("corpus: %d tasks (55 wave pairs + 3 walk pairs), %d cores, load %.1f -> %.1f"
           % (r["tasks"], r["cores"], r["load_average_1min_before"], r["load_average_1min_after"]))
     print("one kosei-cli batch process: %.2f s, %.1f tasks/s (one core), peak RSS %d KiB"
@@ -144,13 +161,17 @@ def main(argv):
     print("Dask, %d workers: %.2f s, %.1f tasks/s = %.1f per core; scaling %.2fx"
           % (r["dask_workers"], r["dask_wall_s"], r["dask_tasks_per_s"],
              r["dask_tasks_per_s_per_core"], r["scaling"]))
-    print("one task's process: peak RSS median %d KiB, max %d KiB; Dask worker processes %s KiB"
-          % (r["task_peak_rss_kb_median"], r["task_peak_rss_kb_max"],
-             r["dask_worker_process_peak_rss_kb"]))
+    print("one task (kosei-cli batch --task I): peak RSS median %d KiB, max %d KiB"
+          % (r["task_peak_rss_kb_median"], r["task_peak_rss_kb_max"]))
     print("%d tasks in one kosei-cli batch process: %.1f s, peak RSS %d KiB = %.2f x one task's"
-          % (r["memory_tasks"], r["memory_wall_s"], r["memory_peak_rss_kb"],
-             r["memory_peak_over_one_task"]))
-    print(json.dumps(report))
+          % (r["memory_tasks"], r["memory_single_wall_s"], r["memory_single_peak_rss_kb"],
+             r["memory_single_peak_over_one_task"]))
+    print("the same %d tasks on Dask: %.1f s; worker processes' own peak RSS (KiB) idle %s, "
+          "after the corpus %s, after %d tasks %s"
+          % (r["memory_tasks"], r["memory_dask_wall_s"], r["worker_peak_rss_kb_idle"],
+             r["worker_peak_rss_kb_after_corpus"], r["memory_tasks"],
+             r["worker_peak_rss_kb_after_repeated"]))
+    print(json.dumps(r))
     return 0
 
 

@@ -24,6 +24,7 @@ read, never written.
 import argparse
 import json
 import os
+import resource
 import subprocess
 import sys
 import tempfile
@@ -80,16 +81,17 @@ def repeated_manifest(lines, count, folder):
 
 def run_batch(cli, manifest, outdir, *task):
     """One kosei-cli batch process (optionally --task I) under GNU time:
-    (wall s, peak RSS KiB, the batch's totals)."""
-    cmd = [GNU_TIME, "-f", "peak_rss_kb %M", cli, "batch", manifest, "-o", outdir, *task]
+    (wall s, peak RSS KiB, the batch's totals, CPU s: user + system)."""
+    cmd = [GNU_TIME, "-f", "%M %U %S", cli, "batch", manifest, "-o", outdir, *task]
     start = time.monotonic()
     done = subprocess.run(cmd, capture_output=True, text=True)
     wall = time.monotonic() - start
     if done.returncode != 0:
         raise RuntimeError("kosei-cli batch failed (%d): %s" % (done.returncode,
                                                                  done.stderr[-2000:]))
-    peak = int(done.stderr.strip().splitlines()[-1].split()[-1])
-    return wall, peak, json.loads(done.stdout.strip().splitlines()[-1])
+    peak, user, system = done.stderr.strip().splitlines()[-1].split()
+    return wall, int(peak), json.loads(done.stdout.strip().splitlines()[-1]), \
+        float(user) + float(system)
 
 
 def own_peak_rss_kb():
@@ -98,15 +100,26 @@ def own_peak_rss_kb():
         return int(f.read().split("VmHWM:")[1].split()[0])
 
 
+def own_cpu_s():
+    """(this process's CPU s, its reaped children's CPU s), user + system, run on each worker."""
+    me, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return me.ru_utime + me.ru_stime, kids.ru_utime + kids.ru_stime
+
+
 def run_dask(client, cli, manifest, outdir):
-    """The manifest on the client's workers: (wall s, results); every task must be done."""
+    """The manifest on the client's workers: (wall s, results, the workers' CPU s, their
+    kosei-cli processes' CPU s); every task must be done."""
+    before = client.run(own_cpu_s)
     start = time.monotonic()
     results = kosei_dask.run_manifest(manifest, outdir, client, cli)
     wall = time.monotonic() - start
+    after = client.run(own_cpu_s)
     failed = [r.id for r in results if r.run != "done"]
     if failed:
         raise RuntimeError("Dask run: tasks not done: %s" % failed)
-    return wall, results
+    own = sum(after[w][0] - before[w][0] for w in after)
+    kids = sum(after[w][1] - before[w][1] for w in after)
+    return wall, results, own, kids
 
 
 def main(argv):
@@ -123,26 +136,33 @@ def main(argv):
         client.wait_for_workers(args.workers)
         manifest, lines = corpus_manifest(cli, args.data, tmp)
         tasks = len(lines)
-        wall1, rss1, totals = run_batch(cli, manifest, os.path.join(tmp, "single"))
+        wall1, rss1, totals, cpu1 = run_batch(cli, manifest, os.path.join(tmp, "single"))
         assert totals["done"] == tasks, totals
         workers_idle = sorted(client.run(own_peak_rss_kb).values())
-        wall2, _ = run_dask(client, cli, manifest, os.path.join(tmp, "dask"))
+        wall2, _, worker_cpu, kosei_cpu = run_dask(client, cli, manifest,
+                                                   os.path.join(tmp, "dask"))
         single_rate, dask_rate = tasks / wall1, tasks / wall2
         r.update({"tasks": tasks, "single_wall_s": round(wall1, 3),
                   "single_tasks_per_s": round(single_rate, 2), "single_peak_rss_kb": rss1,
+                  "single_cpu_ms_per_task": round(1000 * cpu1 / tasks, 1),
                   "dask_workers": args.workers, "dask_wall_s": round(wall2, 3),
                   "dask_tasks_per_s": round(dask_rate, 2),
                   "dask_tasks_per_s_per_core": round(dask_rate / args.workers, 2),
-                  "scaling": round(dask_rate / single_rate, 2)})
+                  "scaling": round(dask_rate / single_rate, 2),
+                  "dask_kosei_cpu_ms_per_task": round(1000 * kosei_cpu / tasks, 1),
+                  "dask_worker_cpu_ms_per_task": round(1000 * worker_cpu / tasks, 1)})
 
-        task_rss = sorted(run_batch(cli, manifest, os.path.join(tmp, "one"), "--task", str(i))[1]
-                          for i in range(tasks))
+        runs = [run_batch(cli, manifest, os.path.join(tmp, "one"), "--task", str(i))
+                for i in range(tasks)]
+        task_rss = sorted(run[1] for run in runs)
+        r["task_process_wall_ms_median"] = round(
+            1000 * sorted(run[0] for run in runs)[tasks // 2], 1)
         count = max(tasks, min(args.memory_tasks, int(dask_rate * args.memory_seconds)))
         repeated = repeated_manifest(lines, count, tmp)
-        wall3, rss3, totals = run_batch(cli, repeated, os.path.join(tmp, "repeated"))
+        wall3, rss3, totals, _ = run_batch(cli, repeated, os.path.join(tmp, "repeated"))
         assert totals["done"] == count, totals
         workers_after_corpus = sorted(client.run(own_peak_rss_kb).values())
-        wall4, _ = run_dask(client, cli, repeated, os.path.join(tmp, "repeated-dask"))
+        wall4 = run_dask(client, cli, repeated, os.path.join(tmp, "repeated-dask"))[0]
         workers_after = sorted(client.run(own_peak_rss_kb).values())
         r.update({"task_peak_rss_kb_median": task_rss[len(task_rss) // 2],
                   "task_peak_rss_kb_max": task_rss[-1],
@@ -156,11 +176,15 @@ def main(argv):
     r["load_average_1min_after"] = os.getloadavg()[0]
     print("corpus: %d tasks (55 wave pairs + 3 walk pairs), %d cores, load %.1f -> %.1f"
           % (r["tasks"], r["cores"], r["load_average_1min_before"], r["load_average_1min_after"]))
-    print("one kosei-cli batch process: %.2f s, %.1f tasks/s (one core), peak RSS %d KiB"
-          % (r["single_wall_s"], r["single_tasks_per_s"], r["single_peak_rss_kb"]))
-    print("Dask, %d workers: %.2f s, %.1f tasks/s = %.1f per core; scaling %.2fx"
+    print("one kosei-cli batch process: %.2f s, %.1f tasks/s (one core), peak RSS %d KiB, "
+          "CPU %.1f ms a task" % (r["single_wall_s"], r["single_tasks_per_s"],
+                                  r["single_peak_rss_kb"], r["single_cpu_ms_per_task"]))
+    print("Dask, %d workers: %.2f s, %.1f tasks/s = %.1f per core; scaling %.2fx; CPU a task: "
+          "%.1f ms in kosei-cli, %.1f ms in the worker"
           % (r["dask_workers"], r["dask_wall_s"], r["dask_tasks_per_s"],
-             r["dask_tasks_per_s_per_core"], r["scaling"]))
+             r["dask_tasks_per_s_per_core"], r["scaling"], r["dask_kosei_cpu_ms_per_task"],
+             r["dask_worker_cpu_ms_per_task"]))
+    print("kosei-cli batch --task I alone: median %.1f ms wall" % r["task_process_wall_ms_median"])
     print("one task (kosei-cli batch --task I): peak RSS median %d KiB, max %d KiB"
           % (r["task_peak_rss_kb_median"], r["task_peak_rss_kb_max"]))
     print("%d tasks in one kosei-cli batch process: %.1f s, peak RSS %d KiB = %.2f x one task's"

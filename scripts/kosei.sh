@@ -16,7 +16,8 @@ packages=(
   libglfw3-dev libimgui-dev libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0
   libgtest-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy  # the Python module (python/, tests/python)
-  python3-distributed python3-matplotlib  # kosei_dask and examples/ (ctest python_dask, example_*)
+  python3-distributed python3-matplotlib  # kosei_dask, examples/ (ctest python_dask, example_analyse_folder)
+  time  # GNU time: bench/corpus_throughput.py's peak memory
   clang libclang-rt-14-dev  # the fuzz targets (scripts/fuzz.sh, ctest fuzz_readers)
 )
 # Node.js runs the glTF validator the tests use. These count as present when the commands are:

@@ -19,7 +19,7 @@ with ``kosei.analyze`` (the same analysis as ``kosei-cli analyze``), and OUTDIR 
 Every file is written to a temporary file in OUTDIR and renamed. Takes are the folder's .bvh,
 .glb and .gltf files, in name order; at least two are needed. Exit code 0, or 1 with a message
 (a take that does not load, an analysis that fails: kosei's own ``FILE:LINE: message``).
-Set MPLBACKEND=Agg to run without a display.
+Draws with matplotlib's Agg backend (no display needed) unless MPLBACKEND names another.
 """
 import argparse
 import csv

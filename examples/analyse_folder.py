@@ -95,6 +95,9 @@ def save_atomically(outdir, name, write):
     """Calls write(file object) on a temporary file in `outdir`, then renames it to `name`."""
     fd, tmp = tempfile.mkstemp(prefix="." + name + ".", dir=outdir)
     try:
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp's 0600 -> what open() would have given
         with os.fdopen(fd, "wb") as f:
             write(f)
         os.replace(tmp, os.path.join(outdir, name))
@@ -164,11 +167,11 @@ def figure8(analysis, labels):
     fig, ax = plt.subplots(figsize=(9, 4), constrained_layout=True)
     ax.plot(t, curve, color="0.55", lw=2.0, label="summed speed")
     for n, bump in enumerate(bumps):
-        ax.plot(t, analysis.background_level + bump, color="#1f8fc0", lw=0.8,
-                label="Gaussians (%d)" % len(bumps) if n == 0 else None)
+        ax.plot(t, bump, color="#1f8fc0", lw=0.8,
+                label="each Gaussian (%d)" % len(bumps) if n == 0 else None)
     fitted = analysis.background_level + np.sum(bumps, axis=0) if bumps else np.full_like(t, 0)
     ax.plot(t, fitted, color="#c0392b", lw=1.6, label="sum of Gaussians + floor")
-    ax.axhline(analysis.background_level, color="#1f8fc0", lw=0.6, ls=":", label="floor b")
+    ax.axhline(analysis.background_level, color="#c0392b", lw=0.8, ls=":", label="floor b")
     draw_boundaries(ax, analysis.boundaries)
     ax.set_xlim(0, t[-1])
     ax.set_ylim(bottom=0)
@@ -205,10 +208,11 @@ def corpus_figure(rows, labels, pairs):
             m[i, j] = m[j, i] = v
         im = ax.imshow(m, cmap="viridis")
         fig.colorbar(im, ax=ax, shrink=0.8)
-        if n <= 16:
+        if n <= 16:  # the values too, dark on the colour map's bright end
             for (i, j), v in zip(pairs, values):
+                colour = "k" if im.norm(v) > 0.6 else "w"
                 for y, x in ((i, j), (j, i)):
-                    ax.text(x, y, fmt % v, ha="center", va="center", fontsize=6, color="w")
+                    ax.text(x, y, fmt % v, ha="center", va="center", fontsize=6, color=colour)
         ax.set_xticks(range(n), labels, rotation=60, fontsize=7)
         ax.set_yticks(range(n), labels, fontsize=7)
         ax.set_title(title + " of every pair")

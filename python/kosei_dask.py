@@ -28,6 +28,7 @@ import shutil
 import socket
 import subprocess
 import time
+import typing
 import uuid
 
 __all__ = ["ManifestTask", "TaskResult", "read_manifest", "locate_cli", "run_task",
@@ -64,7 +65,7 @@ class TaskResult:
     run: str
     status: str
     error: str
-    record: dict
+    record: typing.Optional[dict]
     returncode: int
     wall_s: float
     worker: str
@@ -140,7 +141,9 @@ def run_task(manifest, outdir, index, task_id, kosei_cli=None):
                           _worker_name())
     run = "done" if totals.get("done") else "skipped" if totals.get("skipped") else "failed"
     record = _read_record(os.path.join(outdir, task_id, RECORD_NAME))
-    if record is None or record.get("index") != index:
+    if record is None or record.get("index") != index or \
+            (run != "failed") != (record.get("status") == "ok"):
+        # No record, or one left by an earlier run (this run could not write its own).
         status, error, record = "no record", err.strip(), None
     else:
         status, error = record.get("status", ""), record.get("error", "")
@@ -161,7 +164,7 @@ def run_manifest(manifest, outdir, client, kosei_cli=None, indices=None):
     workers (default: ``KOSEI_CLI`` or ``PATH`` there). ``manifest`` and ``outdir`` are made
     absolute here; ``outdir`` is created. Finished tasks come back ``run == "skipped"``; failed
     tasks are results, not exceptions. A worker that cannot start kosei-cli raises its error here.
-    The manifest and the task files are never written; only ``outdir/<id>/`` folders are.
+    The manifest and the input files are never written; only ``outdir/<id>/`` folders are.
     """
     manifest = os.path.abspath(manifest)
     outdir = os.path.abspath(outdir)

@@ -1,14 +1,16 @@
 """Corpus throughput and memory of kosei-cli batch, in one process and on two Dask workers.
 
     PYTHONPATH=build/python /usr/bin/python3 bench/corpus_throughput.py \\
-        --kosei-cli build/cli/kosei-cli --data ../shared/data [--workers 2] [--memory-seconds 120]
+        --kosei-cli build/cli/kosei-cli --data ../shared/data [--workers 2] [--memory-seconds 90]
 
 Not a test (README "Performance"). The corpus is every pair of the eleven Bandai wave takes (55)
 plus every pair of the three walks (3): 58 analyze tasks, made by ``kosei-cli manifest pairs``.
 
 1. Throughput: the corpus run by one ``kosei-cli batch`` process, then by ``kosei_dask`` on a
    LocalCluster of --workers single-threaded worker processes (one ``kosei-cli batch --task I``
-   process per task), each into a fresh folder; tasks per second, per core, and the scaling.
+   process per task), and by --workers ``kosei-cli batch --shard I/N`` processes side by side
+   (for comparison: one process per core, no Dask), each into a fresh folder; tasks per second,
+   per core, and the scaling.
 2. Memory: peak resident memory from GNU time (``/usr/bin/time -f %M``, Debian package time:
    its own ~1 MiB is below anything measured; ``ru_maxrss`` read in Python would include the
    spawning interpreter's memory, which Linux carries across exec) of ``kosei-cli batch --task I``
@@ -16,7 +18,8 @@ plus every pair of the three walks (3): 58 analyze tasks, made by ``kosei-cli ma
    ``kosei-cli batch`` process over a manifest of the corpus repeated with distinct ids, up to
    --memory-tasks (1,000) or as many as --memory-seconds allow at the measured Dask rate; then the
    same manifest on the Dask workers, with every worker process's own peak (VmHWM) before and after:
-   a worker holds one kosei-cli process at a time, so its memory does not grow with the tasks.
+   a worker holds one kosei-cli process at a time, so only Dask's own bookkeeping grows with the
+   number of tasks, not the analyses.
 
 Prints a summary and, last, one JSON line with every figure. Temporary files only; the data is
 read, never written.
@@ -94,6 +97,18 @@ def run_batch(cli, manifest, outdir, *task):
         float(user) + float(system)
 
 
+def run_shards(cli, manifest, outdir, shards):
+    """`shards` kosei-cli batch --shard I/N processes at once: their wall s."""
+    start = time.monotonic()
+    procs = [subprocess.Popen([cli, "batch", manifest, "-o", outdir, "--shard",
+                               "%d/%d" % (i, shards)], stdout=subprocess.DEVNULL,
+                              stderr=subprocess.DEVNULL) for i in range(shards)]
+    codes = [p.wait() for p in procs]
+    if any(codes):
+        raise RuntimeError("kosei-cli batch --shard failed: exit codes %s" % codes)
+    return time.monotonic() - start
+
+
 def own_peak_rss_kb():
     """The calling process's own peak resident memory (VmHWM) in KiB, run on each worker."""
     with open("/proc/self/status") as f:
@@ -151,6 +166,9 @@ def main(argv):
                   "scaling": round(dask_rate / single_rate, 2),
                   "dask_kosei_cpu_ms_per_task": round(1000 * kosei_cpu / tasks, 1),
                   "dask_worker_cpu_ms_per_task": round(1000 * worker_cpu / tasks, 1)})
+        wall5 = run_shards(cli, manifest, os.path.join(tmp, "shards"), args.workers)
+        r.update({"shards_wall_s": round(wall5, 3), "shards_tasks_per_s": round(tasks / wall5, 2),
+                  "shards_scaling": round(wall1 / wall5, 2)})
 
         runs = [run_batch(cli, manifest, os.path.join(tmp, "one"), "--task", str(i))
                 for i in range(tasks)]
@@ -184,6 +202,9 @@ def main(argv):
           % (r["dask_workers"], r["dask_wall_s"], r["dask_tasks_per_s"],
              r["dask_tasks_per_s_per_core"], r["scaling"], r["dask_kosei_cpu_ms_per_task"],
              r["dask_worker_cpu_ms_per_task"]))
+    print("%d kosei-cli batch --shard I/%d processes side by side: %.2f s, %.1f tasks/s; "
+          "scaling %.2fx" % (r["dask_workers"], r["dask_workers"], r["shards_wall_s"],
+                             r["shards_tasks_per_s"], r["shards_scaling"]))
     print("kosei-cli batch --task I alone: median %.1f ms wall" % r["task_process_wall_ms_median"])
     print("one task (kosei-cli batch --task I): peak RSS median %d KiB, max %d KiB"
           % (r["task_peak_rss_kb_median"], r["task_peak_rss_kb_max"]))

@@ -183,12 +183,12 @@ def figure8(analysis, labels):
     return fig
 
 
-def corpus_figure(rows, labels, pairs):
-    """DTW cost and segment count of every analysis: matrices for pairs, bars against a
-    reference."""
+def corpus_figure(rows, labels, pairs, against_reference):
+    """DTW cost and segment count of every analysis: matrices for every pair, bars for every take
+    against the reference."""
     cost = [r["dtw_cost"] for r in rows]
     segments = [r["segments"] for r in rows]
-    if len({i for i, _ in pairs}) == 1 and len(pairs) == len(labels) - 1:  # against a reference
+    if against_reference:
         others = [labels[j] for _, j in pairs]
         fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4), constrained_layout=True)
         a.bar(others, cost, color="#1f8fc0")
@@ -257,7 +257,7 @@ def main(argv):
     pair_labels = [labels[shown[0]], labels[shown[1]]]
     save_figure(figure7(drawn, pair_labels, args.effector), args.outdir, "figure7.png")
     save_figure(figure8(drawn, pair_labels), args.outdir, "figure8.png")
-    save_figure(corpus_figure(rows, labels, pairs), args.outdir, "corpus.png")
+    save_figure(corpus_figure(rows, labels, pairs, args.reference is not None), args.outdir, "corpus.png")
     save_csv(rows, args.outdir, "corpus.csv")
     print("analyse_folder: %d takes, %d analyses; figures of %s and %s in %s"
           % (len(takes), len(rows), pair_labels[0], pair_labels[1], args.outdir))

@@ -241,6 +241,7 @@ Result<Decomposition> decompose(const Motion& motion, const BodyMap& map,
   d.keys.resize(joints);
   d.style.resize(static_cast<size_t>(frames) * joints);  // not written yet (Quat() is empty)
   advise_huge_pages(std::as_writable_bytes(std::span<Quat>(d.style)));
+  populate_pages(std::as_writable_bytes(std::span<Quat>(d.style)));
   d.root_style.resize(frames);
   if (!motion.translations.empty())
     d.translation_style.assign(static_cast<size_t>(frames) * joints, Vec3::Zero());

@@ -101,11 +101,18 @@ double speed_scale(const std::vector<double>& raw, const VelocityOptions& o) {
 double percentile(std::span<const double> values, double p) {
   if (values.empty()) return 0.0;
   std::vector<double> v(values.begin(), values.end());
-  std::sort(v.begin(), v.end());
   const double rank = std::clamp(p, 0.0, 100.0) / 100.0 * static_cast<double>(v.size() - 1);
   const size_t lo = static_cast<size_t>(std::floor(rank));
-  const size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (rank - static_cast<double>(lo)) * (v[hi] - v[lo]);
+  // The order statistics lo and lo + 1 without sorting everything: after nth_element the
+  // (lo + 1)-th smallest is the smallest of what follows position lo. The same values as a full
+  // sort, so the same bits.
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(lo), v.end());
+  const double at_lo = v[lo];
+  const double at_hi =
+      lo + 1 < v.size()
+          ? *std::min_element(v.begin() + static_cast<std::ptrdiff_t>(lo) + 1, v.end())
+          : at_lo;
+  return at_lo + (rank - static_cast<double>(lo)) * (at_hi - at_lo);
 }
 
 Status validate_effectors(const Motion& motion, const BodyMap& map,

@@ -121,12 +121,13 @@ def own_cpu_s():
     return me.ru_utime + me.ru_stime, kids.ru_utime + kids.ru_stime
 
 
-def run_dask(client, cli, manifest, outdir):
-    """The manifest on the client's workers: (wall s, results, the workers' CPU s, their
-    kosei-cli processes' CPU s); every task must be done."""
+def run_dask(client, cli, manifest, outdir, shards=None):
+    """The manifest on the client's workers (one Dask task per manifest task, or `shards` Dask
+    tasks of one kosei-cli process each): (wall s, results, the workers' CPU s, their kosei-cli
+    processes' CPU s); every task must be done."""
     before = client.run(own_cpu_s)
     start = time.monotonic()
-    results = kosei_dask.run_manifest(manifest, outdir, client, cli)
+    results = kosei_dask.run_manifest(manifest, outdir, client, cli, shards=shards)
     wall = time.monotonic() - start
     after = client.run(own_cpu_s)
     failed = [r.id for r in results if r.run != "done"]
@@ -166,6 +167,11 @@ def main(argv):
                   "scaling": round(dask_rate / single_rate, 2),
                   "dask_kosei_cpu_ms_per_task": round(1000 * kosei_cpu / tasks, 1),
                   "dask_worker_cpu_ms_per_task": round(1000 * worker_cpu / tasks, 1)})
+        wall6, _, _, _ = run_dask(client, cli, manifest, os.path.join(tmp, "dask-shards"),
+                                  shards=2 * args.workers)
+        r.update({"dask_shards": 2 * args.workers, "dask_shards_wall_s": round(wall6, 3),
+                  "dask_shards_tasks_per_s": round(tasks / wall6, 2),
+                  "dask_shards_scaling": round(wall1 / wall6, 2)})
         wall5 = run_shards(cli, manifest, os.path.join(tmp, "shards"), args.workers)
         r.update({"shards_wall_s": round(wall5, 3), "shards_tasks_per_s": round(tasks / wall5, 2),
                   "shards_scaling": round(wall1 / wall5, 2)})
@@ -202,6 +208,9 @@ def main(argv):
           % (r["dask_workers"], r["dask_wall_s"], r["dask_tasks_per_s"],
              r["dask_tasks_per_s_per_core"], r["scaling"], r["dask_kosei_cpu_ms_per_task"],
              r["dask_worker_cpu_ms_per_task"]))
+    print("Dask, %d workers, shards=%d: %.2f s, %.1f tasks/s; scaling %.2fx"
+          % (r["dask_workers"], r["dask_shards"], r["dask_shards_wall_s"],
+             r["dask_shards_tasks_per_s"], r["dask_shards_scaling"]))
     print("%d kosei-cli batch --shard I/%d processes side by side: %.2f s, %.1f tasks/s; "
           "scaling %.2fx" % (r["dask_workers"], r["dask_workers"], r["shards_wall_s"],
                              r["shards_tasks_per_s"], r["shards_scaling"]))

@@ -32,7 +32,7 @@ import typing
 import uuid
 
 __all__ = ["ManifestTask", "TaskResult", "read_manifest", "locate_cli", "run_task",
-           "run_manifest"]
+           "run_shard", "run_manifest"]
 
 RECORD_NAME = "task.json"
 
@@ -150,14 +150,64 @@ def run_task(manifest, outdir, index, task_id, kosei_cli=None):
     return TaskResult(index, task_id, run, status, error, record, code, wall, _worker_name())
 
 
+def run_shard(manifest, outdir, shard, shards, tasks, kosei_cli=None):
+    """Runs shard ``shard`` of ``shards`` of ``manifest`` into ``outdir`` with one ``kosei-cli
+    batch manifest -o outdir --shard shard/shards`` process (the tasks whose index % shards ==
+    shard, one after another) and returns a ``TaskResult`` for each of them, in index order.
+
+    ``tasks``: the manifest's ``ManifestTask`` list (``read_manifest``). Each result is read from
+    the task's record: ``run`` is ``"done"`` for an ``ok`` record this run wrote (its file is newer
+    than the run's start), ``"skipped"`` for an older ``ok`` record (finished earlier) and
+    ``"failed"`` otherwise; ``returncode`` and ``wall_s`` are the shard process's, shared by its
+    tasks. A manifest kosei-cli refuses as a whole gives every task of the shard ``run ==
+    "failed"``, ``status == "no record"`` and kosei-cli's standard error. Raises like
+    ``run_task`` only when kosei-cli cannot be found or started.
+    """
+    cli = locate_cli(kosei_cli)
+    mine = [t for t in tasks if t.index % shards == shard]
+    started_ns = time.time_ns()
+    start = time.monotonic()
+    done = subprocess.run([cli, "batch", manifest, "-o", outdir, "--shard",
+                           "%d/%d" % (shard, shards)], stdin=subprocess.DEVNULL,
+                          capture_output=True, text=True, errors="replace")
+    wall = time.monotonic() - start
+    try:
+        totals = json.loads(done.stdout.strip().splitlines()[-1])
+    except (IndexError, ValueError):
+        totals = {}
+    worker = _worker_name()
+    if totals.get("selected") != len(mine):
+        return [TaskResult(t.index, t.id, "failed", "no record", done.stderr.strip(), None,
+                           done.returncode, wall, worker) for t in mine]
+    results = []
+    for t in mine:
+        path = os.path.join(outdir, t.id, RECORD_NAME)
+        record = _read_record(path)
+        if record is None or record.get("index") != t.index:
+            results.append(TaskResult(t.index, t.id, "failed", "no record", done.stderr.strip(),
+                                      None, done.returncode, wall, worker))
+            continue
+        status = record.get("status", "")
+        fresh = os.stat(path).st_mtime_ns >= started_ns
+        run = "failed" if status != "ok" else "done" if fresh else "skipped"
+        results.append(TaskResult(t.index, t.id, run, status, record.get("error", ""), record,
+                                  done.returncode, wall, worker))
+    return results
+
+
 def _worker_name():
     return "%s:%d" % (socket.gethostname(), os.getpid())
 
 
-def run_manifest(manifest, outdir, client, kosei_cli=None, indices=None):
+def run_manifest(manifest, outdir, client, kosei_cli=None, indices=None, shards=None):
     """Runs the tasks of the manifest file ``manifest`` into ``outdir`` on the Dask ``client``,
     one Dask task (``run_task``) per manifest task, and returns their ``TaskResult`` values in
     manifest order once all have finished.
+
+    ``shards``: instead, ``shards`` Dask tasks (``run_shard``), each one kosei-cli process running
+    every shards-th task: for corpora of short tasks, where starting one kosei-cli process per
+    task costs more than the task (README "Performance": 25 ms a process against 12 ms of
+    analysis for a pair of wave takes). Use a few shards per worker. Not with ``indices``.
 
     ``indices``: the task indices to run (default: every task); an index beyond the end raises
     ``IndexError`` before anything is submitted. ``kosei_cli``: the executable's path on the
@@ -169,6 +219,18 @@ def run_manifest(manifest, outdir, client, kosei_cli=None, indices=None):
     manifest = os.path.abspath(manifest)
     outdir = os.path.abspath(outdir)
     tasks = read_manifest(manifest)
+    if shards is not None:
+        if indices is not None:
+            raise ValueError("run_manifest takes indices or shards, not both")
+        if not isinstance(shards, int) or shards < 1:
+            raise ValueError("shards must be a whole number >= 1, got %r" % (shards,))
+        os.makedirs(outdir, exist_ok=True)
+        run_key = uuid.uuid4().hex[:12]
+        futures = [client.submit(run_shard, manifest, outdir, i, shards, tasks, kosei_cli,
+                                 key="kosei-shard-%s-%d-of-%d" % (run_key, i, shards))
+                   for i in range(min(shards, max(len(tasks), 1)))]
+        return sorted((r for part in client.gather(futures) for r in part),
+                      key=lambda r: r.index)
     if indices is None:
         chosen = tasks
     else:

@@ -150,6 +150,26 @@ class DaskTest(unittest.TestCase):
         self.assertEqual([(r.run, r.status) for r in results], [("failed", "no record")] * 2)
         self.assertIn("duplicate.jsonl:2", results[1].error)
 
+    def test_shards_equal_the_single_process_batch_and_skip_when_run_again(self):
+        out = os.path.join(self.tmp.name, "shards")
+        first = kosei_dask.run_manifest(self.manifest, out, self.client, CLI, shards=3)
+        self.assertEqual([r.index for r in first], list(range(7)))
+        self.assertEqual([r.run for r in first], ["done"] * 3 + ["failed"] + ["done"] * 3)
+        self.assertIn("no-such-take.bvh", first[3].error)
+        for r in first:
+            if r.run == "done":
+                self.assertTrue(filecmp.cmp(os.path.join(out, r.id, "analysis.json"),
+                                            os.path.join(self.single, r.id, "analysis.json"),
+                                            shallow=False), r.id)
+        before = outputs(out)
+        again = kosei_dask.run_manifest(self.manifest, out, self.client, CLI, shards=3)
+        self.assertEqual([r.run for r in again], ["skipped"] * 3 + ["failed"] + ["skipped"] * 3)
+        self.assertEqual(outputs(out), before)
+        with self.assertRaises(ValueError):
+            kosei_dask.run_manifest(self.manifest, out, self.client, CLI, shards=2, indices=[0])
+        with self.assertRaises(ValueError):
+            kosei_dask.run_manifest(self.manifest, out, self.client, CLI, shards=0)
+
     def test_a_missing_kosei_cli_raises(self):
         with self.assertRaises(FileNotFoundError):
             kosei_dask.run_manifest(self.manifest, self.dask_out, self.client,

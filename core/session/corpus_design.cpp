@@ -3,8 +3,19 @@
 #include <cctype>
 #include <filesystem>
 #include <map>
-#include <regex>
 #include <set>
+
+// GCC 12's <regex> trips -Wmaybe-uninitialized inside libstdc++ (std::function moved in
+// _NFA::_M_insert_subexpr_end) when built with -fsanitize=address,undefined: a false positive in
+// the library's code, silenced for that header only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#include <regex>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 #include "core/base/file_io.h"
 

@@ -82,6 +82,14 @@ if(KOSEI_CLANGXX AND NOT KOSEI_SANITIZE)
     "KOSEI_FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz-build;KOSEI_SHARED_DATA_DIR=${PROJECT_SOURCE_DIR}/../shared/data")
 endif()
 
+# The analysis JSON, blends and demo of the shared pairs, byte for byte against hashes taken before
+# the layer move (issue 13 item 5; tests/tools/output_hashes.sh). In both passes: the sanitized
+# build must compute the same bytes.
+add_test(NAME output_hashes
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/output_hashes.sh $<TARGET_FILE:kosei-cli>
+                 ${PROJECT_SOURCE_DIR}/../shared/data)
+set_tests_properties(output_hashes PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # scripts/slurm on a single-node Slurm cluster of its own (tests/cluster/slurm_test.sh): root and
 # the Debian packages slurm-wlm and munge, or it skips (77); with CI=true it fails instead. Not
 # repeated in the sanitized build: it tests the scripts and the cluster, which the sanitizers do

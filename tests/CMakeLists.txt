@@ -1,3 +1,5 @@
+# The test suite (tests/README.md): GoogleTest executables, the viewer, Python and cluster tests
+# and the output hashes, all through ctest.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 

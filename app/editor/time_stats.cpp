@@ -6,16 +6,6 @@
 
 namespace kosei {
 
-double quantile(std::vector<double> values, double p) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const double rank = std::clamp(p, 0.0, 1.0) * static_cast<double>(values.size() - 1);
-  const auto below = static_cast<size_t>(std::floor(rank));
-  const size_t above = std::min(below + 1, values.size() - 1);
-  const double u = rank - static_cast<double>(below);
-  return values[below] + u * (values[above] - values[below]);
-}
-
 TimeSummary summarise_times(const std::vector<double>& values) {
   TimeSummary s;
   if (values.empty()) return s;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/analysis/gaussian_mixture.h"
+#include "core/base/quantile.h"
 #include "core/prepare/floor_alignment.h"
 
 namespace kosei {
@@ -92,28 +93,11 @@ bool options_valid(const VelocityOptions& o, std::string& problem) {
 
 // The normalisation scale of a raw summed speed: its percentile, or 1 when that is 0.
 double speed_scale(const std::vector<double>& raw, const VelocityOptions& o) {
-  const double p = percentile(raw, o.percentile);
+  const double p = quantile(raw, o.percentile / 100.0);
   return p > 0.0 ? p : 1.0;
 }
 
 }  // namespace
-
-double percentile(std::span<const double> values, double p) {
-  if (values.empty()) return 0.0;
-  std::vector<double> v(values.begin(), values.end());
-  const double rank = std::clamp(p, 0.0, 100.0) / 100.0 * static_cast<double>(v.size() - 1);
-  const size_t lo = static_cast<size_t>(std::floor(rank));
-  // The order statistics lo and lo + 1 without sorting everything: after nth_element the
-  // (lo + 1)-th smallest is the smallest of what follows position lo. The same values as a full
-  // sort, so the same bits.
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(lo), v.end());
-  const double at_lo = v[lo];
-  const double at_hi =
-      lo + 1 < v.size()
-          ? *std::min_element(v.begin() + static_cast<std::ptrdiff_t>(lo) + 1, v.end())
-          : at_lo;
-  return at_lo + (rank - static_cast<double>(lo)) * (at_hi - at_lo);
-}
 
 Status validate_effectors(const Motion& motion, const BodyMap& map,
                           std::span<const BodyPart> effectors, const VelocityOptions& options) {
@@ -231,7 +215,7 @@ double glitch_scale(std::span<const std::vector<Vec3>> tracks) {
   std::vector<double> steps;
   for (const std::vector<Vec3>& t : tracks)
     for (size_t f = 1; f < t.size(); ++f) steps.push_back((t[f] - t[f - 1]).norm());
-  return percentile(steps, 75.0);
+  return quantile(steps, 0.75);
 }
 
 int interval_frame_count(std::span<const FrameInterval> intervals) {

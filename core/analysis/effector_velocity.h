@@ -113,10 +113,6 @@ double glitch_scale(std::span<const std::vector<Vec3>> tracks);
 // The number of frames in `intervals` (disjoint).
 int interval_frame_count(std::span<const FrameInterval> intervals);
 
-// The `p`-th percentile (0 <= p <= 100) of `values` with linear interpolation between the closest
-// ranks (rank p/100 * (n-1) of the sorted values). 0 for no values.
-double percentile(std::span<const double> values, double p);
-
 // Checks that every effector is a joint of the map (map.joint(part) in range), that the map has
 // both hips for the heading (hip_joints() of floor_alignment.h) and a waist, that there is at
 // least one effector, and the options above. Ok or a message naming the first problem.

@@ -1,10 +1,10 @@
 # kosei_core_base: math and its conventions, results and errors, file access, CSV tables, units, Euler angles,
-# minimum-jerk curves, two-bone IK, huge pages, the deterministic random generator. Depends on Eigen
+# quantiles, minimum-jerk curves, two-bone IK, huge pages, the deterministic random generator. Depends on Eigen
 # only.
 kosei_core_layer(base
   SOURCES
-    csv.cpp euler.cpp file_io.cpp huge_pages.cpp length_unit.cpp two_bone_ik.cpp
+    csv.cpp euler.cpp file_io.cpp huge_pages.cpp length_unit.cpp quantile.cpp two_bone_ik.cpp
   HEADERS
     csv.h demo_random.h euler.h file_io.h huge_pages.h json_error.h length_unit.h math.h min_jerk.h
-    parallel.h result.h two_bone_ik.h
+    parallel.h quantile.h result.h two_bone_ik.h
   PUBLIC Eigen3::Eigen)

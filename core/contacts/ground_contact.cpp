@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/base/quantile.h"
 #include "core/model/motion_height.h"
 
 namespace kosei {
@@ -26,15 +27,6 @@ std::vector<std::vector<Vec3>> point_tracks(const Motion& motion,
     }
   }
   return out;
-}
-
-// The `p` quantile (0..1) of `values` by linear interpolation. Precondition: not empty.
-double quantile(std::vector<double> values, double p) {
-  std::sort(values.begin(), values.end());
-  const double x = std::clamp(p, 0.0, 1.0) * static_cast<double>(values.size() - 1);
-  const size_t i = static_cast<size_t>(std::floor(x));
-  const size_t j = std::min(i + 1, values.size() - 1);
-  return values[i] + (x - static_cast<double>(i)) * (values[j] - values[i]);
 }
 
 // Speed per frame of a track: the smaller of the displacements over `half` frames before and

@@ -211,9 +211,7 @@ TEST(ScriptOptions, ScriptIsParsedAtOptionTime) {
             std::string::npos);
 }
 
-TEST(ScriptTimeStats, MedianAndPercentiles) {
-  EXPECT_DOUBLE_EQ(quantile({3.0, 1.0, 2.0}, 0.5), 2.0);
-  EXPECT_DOUBLE_EQ(quantile({4.0, 1.0, 3.0, 2.0}, 0.5), 2.5);
+TEST(ScriptTimeStats, MeanMedianAndPercentiles) {
   std::vector<double> ramp;
   for (int i = 0; i <= 100; ++i) ramp.push_back(i);
   const TimeSummary s = summarise_times(ramp);

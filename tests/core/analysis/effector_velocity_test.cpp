@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/base/quantile.h"
 #include "core/demo/demo.h"
 #include "core/demo/skeleton.h"
 #include "core/formats/bvh.h"
@@ -99,15 +100,6 @@ Motion with_startup_jump(const Motion& m) {
   return out;
 }
 
-TEST(EffectorVelocity, Percentile) {
-  const std::vector<double> v = {5, 1, 4, 2, 3};
-  EXPECT_EQ(percentile(v, 0), 1.0);
-  EXPECT_EQ(percentile(v, 50), 3.0);
-  EXPECT_EQ(percentile(v, 100), 5.0);
-  EXPECT_DOUBLE_EQ(percentile(v, 95), 4.8);
-  EXPECT_EQ(percentile(std::vector<double>{}, 50), 0.0);
-}
-
 TEST(EffectorVelocity, RefusesInvalidInput) {
   const Rig rig = make_rig(false, 10);
   const BodyPart left[] = {BodyPart::LeftHand};
@@ -193,7 +185,7 @@ TEST(EffectorVelocity, FeatureLayoutAndNormalisation) {
   ASSERT_EQ(v.effectors, 4);
   ASSERT_EQ(v.features.size(), static_cast<size_t>(m.frame_count) * 12);
   ASSERT_EQ(v.speed.size(), static_cast<size_t>(m.frame_count));
-  EXPECT_NEAR(percentile(v.speed, 95.0), 1.0, 1e-12);
+  EXPECT_NEAR(quantile(v.speed, 0.95), 1.0, 1e-12);
   // Row f, effector e: the raw velocity over the scale (unclamped frames).
   for (int f = 0; f < m.frame_count; f += 11) {
     if (v.speed[f] >= 4.0) continue;
@@ -265,7 +257,7 @@ TEST(EffectorVelocity, OutliersAreClampedKeepingTheirDirection) {
   const EffectorVelocities v = effector_velocities(rig.motion, rig.map, left, options);
   EXPECT_GT(v.clamped_frames, 0);
   EXPECT_LT(v.clamped_frames, 20);
-  EXPECT_NEAR(percentile(v.speed, 95.0), 1.0, 1e-12);
+  EXPECT_NEAR(quantile(v.speed, 0.95), 1.0, 1e-12);
   for (int f = 0; f < v.frames; ++f) {
     ASSERT_LE(v.speed[f], options.outlier_factor + 1e-12);
     const Vec3 feature(v.features[3 * f], v.features[3 * f + 1], v.features[3 * f + 2]);

@@ -11,6 +11,7 @@
 #include "core/analysis/analysis.h"
 #include "core/analysis/effector_velocity.h"
 #include "core/analysis/time_warp.h"
+#include "core/base/quantile.h"
 #include "core/base/demo_random.h"
 #include "core/base/min_jerk.h"
 #include "core/demo/demo.h"
@@ -39,7 +40,7 @@ double largest_step(const std::vector<Vec3>& track, int first, int last) {
 double step_percentile(const std::vector<Vec3>& track, double p) {
   std::vector<double> steps;
   for (size_t f = 1; f < track.size(); ++f) steps.push_back((track[f] - track[f - 1]).norm());
-  return percentile(steps, p);
+  return quantile(steps, p / 100.0);
 }
 
 // A hand held still for `seconds` at `fps` with 0.5 mm of jitter, except for one minimum-jerk

@@ -16,17 +16,17 @@
 namespace kosei::bench {
 namespace {
 
-void BM_AnalyzeDemoPair(benchmark::State& state) {
+void BM_AnalyseDemoPair(benchmark::State& state) {
   const auto pair = generate_demo_pair();
   const std::vector<NamedMotion> inputs = {{"a", pair[0].motion}, {"b", pair[1].motion}};
   AnalysisOptions o;
   o.threads = static_cast<int>(state.range(0));
   for (auto _ : state) {
-    auto r = analyze(inputs, o);
+    auto r = analyse(inputs, o);
     benchmark::DoNotOptimize(r);
   }
 }
-BENCHMARK(BM_AnalyzeDemoPair)->ArgName("threads")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AnalyseDemoPair)->ArgName("threads")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 // The shared files `relative`, loaded once.
 std::vector<NamedMotion> shared_inputs(const std::vector<std::string>& relative) {
@@ -36,27 +36,27 @@ std::vector<NamedMotion> shared_inputs(const std::vector<std::string>& relative)
 }
 
 // Argument: threads (0 = hardware concurrency).
-void BM_AnalyzeSalsaPair(benchmark::State& state) {
+void BM_AnalyseSalsaPair(benchmark::State& state) {
   const auto inputs = shared_inputs({"cmu-salsa/60_10_scaled.bvh", "cmu-salsa/61_10_scaled.bvh"});
   AnalysisOptions o;
   o.mirrored = {1};
   o.threads = static_cast<int>(state.range(0));
   for (auto _ : state) {
-    auto r = analyze(inputs, o);
+    auto r = analyse(inputs, o);
     if (!r) state.SkipWithError(r.error().what().c_str());
     benchmark::DoNotOptimize(r);
   }
 }
-BENCHMARK(BM_AnalyzeSalsaPair)->ArgName("threads")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AnalyseSalsaPair)->ArgName("threads")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 // Analyses `inputs` (performer 1 mirrored) on one thread, reporting every stage's mean time.
-void analyze_with_stage_counters(benchmark::State& state, const std::vector<NamedMotion>& inputs) {
+void analyse_with_stage_counters(benchmark::State& state, const std::vector<NamedMotion>& inputs) {
   AnalysisOptions o;
   o.mirrored = {1};
   o.threads = 1;
   std::map<std::string, double> stage_ms;
   for (auto _ : state) {
-    auto r = analyze(inputs, o);
+    auto r = analyse(inputs, o);
     if (!r) {
       state.SkipWithError(r.error().what().c_str());
       return;
@@ -68,37 +68,37 @@ void analyze_with_stage_counters(benchmark::State& state, const std::vector<Name
     state.counters[stage + "_ms"] = benchmark::Counter(ms, benchmark::Counter::kAvgIterations);
 }
 
-void BM_AnalyzeSalsaStages(benchmark::State& state) {
-  analyze_with_stage_counters(
+void BM_AnalyseSalsaStages(benchmark::State& state) {
+  analyse_with_stage_counters(
       state, shared_inputs({"cmu-salsa/60_10_scaled.bvh", "cmu-salsa/61_10_scaled.bvh"}));
 }
-BENCHMARK(BM_AnalyzeSalsaStages)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AnalyseSalsaStages)->Unit(benchmark::kMillisecond);
 
 // Argument: frames per performer.
-void BM_AnalyzeSlowSalsaStages(benchmark::State& state) {
+void BM_AnalyseSlowSalsaStages(benchmark::State& state) {
   auto inputs = slow_salsa_pair(static_cast<int>(state.range(0)));
   if (!inputs) {
     state.SkipWithError(inputs.error().what().c_str());
     return;
   }
-  analyze_with_stage_counters(state, *inputs);
+  analyse_with_stage_counters(state, *inputs);
 }
-BENCHMARK(BM_AnalyzeSlowSalsaStages)->ArgName("frames")->Arg(1690)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AnalyseSlowSalsaStages)->ArgName("frames")->Arg(1690)->Unit(benchmark::kMillisecond);
 
 // Argument: threads (0 = hardware concurrency).
-void BM_AnalyzeBandaiWalks(benchmark::State& state) {
+void BM_AnalyseBandaiWalks(benchmark::State& state) {
   const auto inputs = shared_inputs({"bandai-styles/dataset-2_walk_normal_001.bvh",
                                      "bandai-styles/dataset-2_walk_masculine_001.bvh",
                                      "bandai-styles/dataset-2_walk_feminine_001.bvh"});
   AnalysisOptions o;
   o.threads = static_cast<int>(state.range(0));
   for (auto _ : state) {
-    auto r = analyze(inputs, o);
+    auto r = analyse(inputs, o);
     if (!r) state.SkipWithError(r.error().what().c_str());
     benchmark::DoNotOptimize(r);
   }
 }
-BENCHMARK(BM_AnalyzeBandaiWalks)
+BENCHMARK(BM_AnalyseBandaiWalks)
     ->ArgName("threads")
     ->Arg(1)
     ->Arg(0)

@@ -30,7 +30,7 @@ const Blend& pair_blend(bool salsa) {
       auto pair = generate_demo_pair();
       in = {{pair[0].name, pair[0].motion}, {pair[1].name, pair[1].motion}};
     }
-    Blend b{analyze(std::move(in), o).value(), {}};
+    Blend b{analyse(std::move(in), o).value(), {}};
     b.contacts = performer_contacts(b.analysis).value();
     return b;
   };

@@ -4,7 +4,7 @@
         --kosei-cli build/cli/kosei-cli --data ../shared/data [--workers 2] [--memory-seconds 90]
 
 Not a test (README "Performance"). The corpus is every pair of the eleven Bandai wave takes (55)
-plus every pair of the three walks (3): 58 analyze tasks, made by ``kosei-cli manifest pairs``.
+plus every pair of the three walks (3): 58 analyse tasks, made by ``kosei-cli manifest pairs``.
 
 1. Throughput: the corpus run by one ``kosei-cli batch`` process, then by ``kosei_dask`` on a
    LocalCluster of --workers single-threaded worker processes (one ``kosei-cli batch --task I``

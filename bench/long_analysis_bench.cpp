@@ -1,7 +1,7 @@
 // Whole-pipeline timings at scale: the salsa pair lengthened to 10 minutes at 120 Hz (72,000
 // frames each, bench/long_performance.h), performer 1 mirrored, as the CLI would analyse it.
 // Counters: each stage's milliseconds, the DTW band, whether the path touched its edge, and the
-// process's peak resident set during analyze() (the inputs, moved into analyze(), included).
+// process's peak resident set during analyse() (the inputs, moved into analyse(), included).
 #include <benchmark/benchmark.h>
 
 #include <utility>
@@ -12,7 +12,7 @@ namespace kosei::bench {
 namespace {
 
 // Arguments: frames per performer, threads (0 = hardware concurrency).
-void BM_AnalyzeLongSalsaPair(benchmark::State& state) {
+void BM_AnalyseLongSalsaPair(benchmark::State& state) {
   const int frames = static_cast<int>(state.range(0));
   AnalysisOptions options;
   options.mirrored = {1};
@@ -28,7 +28,7 @@ void BM_AnalyzeLongSalsaPair(benchmark::State& state) {
     }
     reset_peak_rss();
     state.ResumeTiming();
-    auto r = analyze(std::move(inputs.value()), options);
+    auto r = analyse(std::move(inputs.value()), options);
     state.PauseTiming();
     if (!r) {
       state.SkipWithError(r.error().what().c_str());
@@ -45,7 +45,7 @@ void BM_AnalyzeLongSalsaPair(benchmark::State& state) {
   state.counters["touched_edge"] = last.alignments[1].touched_band_edge ? 1 : 0;
   state.counters["segments"] = last.body.boundaries.segment_count();
 }
-BENCHMARK(BM_AnalyzeLongSalsaPair)
+BENCHMARK(BM_AnalyseLongSalsaPair)
     ->ArgNames({"frames", "threads"})
     ->Args({72000, 1})
     ->Args({72000, 0})

@@ -1,6 +1,6 @@
 // long_pair OUT_DIR [FRAMES]: writes the long salsa pair of the scale benchmark
 // (bench/long_performance.h, 72,000 frames by default) as OUT_DIR/long_60_10.bvh and
-// OUT_DIR/long_61_10.bvh (creating OUT_DIR), for `kosei-cli analyze ... --mirror 1 --timings`.
+// OUT_DIR/long_61_10.bvh (creating OUT_DIR), for `kosei-cli analyse ... --mirror 1 --timings`.
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>

@@ -18,7 +18,7 @@ const Analysis& salsa_analysis() {
       in.push_back({f, load_bvh(shared_data(f)).value()});
     AnalysisOptions o;
     o.mirrored = {1};
-    return analyze(std::move(in), o).value();
+    return analyse(std::move(in), o).value();
   }();
   return analysis;
 }

@@ -84,7 +84,7 @@ Result<Analysis> analyse_files(const std::vector<std::string>& paths,
                                const AnalysisOptions& options) {
   auto performers = load_performances(paths);
   if (!performers) return performers.error();
-  auto analysis = analyze(std::move(performers.value()), options);
+  auto analysis = analyse(std::move(performers.value()), options);
   if (!analysis) return analysis.error();
   for (const std::string& w : analysis->warnings) std::cerr << "kosei-cli: warning: " << w << "\n";
   return analysis;

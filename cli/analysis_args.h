@@ -1,4 +1,4 @@
-// Analysis options shared by `analyze` and `blend`: parsed from the command line into
+// Analysis options shared by `analyse` and `blend`: parsed from the command line into
 // AnalysisOptions, with usage errors as messages.
 #pragma once
 
@@ -11,7 +11,7 @@
 
 namespace kosei::cli {
 
-// The options `analyze` and `blend` understand (merged into a command's own ArgSpec).
+// The options `analyse` and `blend` understand (merged into a command's own ArgSpec).
 void add_analysis_args(ArgSpec& spec);
 // Reads them from `args`; on error returns nullopt and sets `error`. `count` is the number of
 // performers (for range checks of --mirror and --reference).

@@ -19,7 +19,7 @@ namespace {
 
 const std::string kUsage =
     "usage: kosei-cli batch MANIFEST -o OUTDIR [--task I | --shard I/N]\n"
-    "  MANIFEST               JSON lines, one task a line: {\"id\", \"command\" (analyze or\n"
+    "  MANIFEST               JSON lines, one task a line: {\"id\", \"command\" (analyse or\n"
     "                         blend), \"inputs\", \"args\" (the command's options), \"output\"}\n"
     "  -o OUTDIR              results in OUTDIR/<id>/ (analysis.json, or the blend and\n"
     "                         blend.json; task.json, the task's record, written last)\n"

@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "cli/analyze_command.h"
+#include "cli/analyse_command.h"
 #include "cli/blend_command.h"
 #include "core/analysis/style_magnitude.h"
 #include "core/base/file_io.h"
@@ -58,7 +58,7 @@ Json analysis_figures(const Analysis& a) {
 
 // The names of the files a task writes in its folder (its record aside).
 std::vector<std::string> output_names(const BatchTask& task) {
-  if (task.command == "analyze") return {"analysis.json"};
+  if (task.command == "analyse") return {"analysis.json"};
   return {task.output.empty() ? "blend.bvh" : task.output, "blend.json"};
 }
 
@@ -78,17 +78,17 @@ Result<Args> task_args(const BatchTask& task, const ArgSpec& spec, const std::st
   return std::move(*args);
 }
 
-Result<TaskResult> run_analyze_task(const BatchTask& task, const std::string& manifest,
+Result<TaskResult> run_analyse_task(const BatchTask& task, const std::string& manifest,
                                     const fs::path& folder) {
-  auto args = task_args(task, analyze_arg_spec(), manifest, {});
+  auto args = task_args(task, analyse_arg_spec(), manifest, {});
   if (!args) return args.error();
   std::string message;
-  auto request = analyze_request(*args, message);
+  auto request = analyse_request(*args, message);
   if (!request) return Error{manifest, task.line, message};
   const std::string path = (folder / "analysis.json").string();
   for (const std::string& in : request->files)
     if (same_file(in, path)) return Error{path, 0, "refusing to overwrite an input file"};
-  auto outcome = run_analyze_request(*request);
+  auto outcome = run_analyse_request(*request);
   if (!outcome) return outcome.error();
   if (Status s = write_file_atomic(path, outcome->text); !s) return s.error();
   return TaskResult{{"analysis.json"}, analysis_figures(outcome->analysis)};
@@ -122,7 +122,7 @@ Result<TaskResult> run_task_command(const BatchTask& task, const std::string& ma
                                     const fs::path& folder) {
   try {
     return task.command == "blend" ? run_blend_task(task, manifest, folder)
-                                   : run_analyze_task(task, manifest, folder);
+                                   : run_analyse_task(task, manifest, folder);
   } catch (const std::exception& e) {
     return Error{manifest, task.line, std::string("internal error: ") + e.what()};
   }

@@ -1,8 +1,8 @@
 // One task of a batch manifest (core/session/batch_manifest.h) run into its own folder,
-// OUTDIR/<id>/, by the same functions `kosei-cli analyze` and `kosei-cli blend` run
-// (analyze_command.h, blend_command.h), with the task's inputs and args as their command line:
+// OUTDIR/<id>/, by the same functions `kosei-cli analyse` and `kosei-cli blend` run
+// (analyse_command.h, blend_command.h), with the task's inputs and args as their command line:
 //
-//   analysis.json  analyze: the text `kosei-cli analyze INPUTS ARGS -o analysis.json` writes
+//   analysis.json  analyse: the text `kosei-cli analyse INPUTS ARGS -o analysis.json` writes
 //   blend.bvh      blend: the blend (or the task's "output" name), and
 //   blend.json     the summary `kosei-cli blend INPUTS ARGS -o OUTDIR/<id>/blend.bvh` prints
 //   task.json      the task's record, written last

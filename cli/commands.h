@@ -10,7 +10,7 @@ namespace kosei::cli {
 int run_info(const std::vector<std::string>& args);
 int run_convert(const std::vector<std::string>& args);
 int run_demo(const std::vector<std::string>& args);
-int run_analyze(const std::vector<std::string>& args);
+int run_analyse(const std::vector<std::string>& args);
 int run_blend(const std::vector<std::string>& args);
 int run_figure(const std::vector<std::string>& args);
 int run_stability(const std::vector<std::string>& args);

@@ -13,7 +13,7 @@ constexpr const char* kUsage =
     "  info FILE              print a JSON summary of a motion file\n"
     "  convert IN OUT         convert a motion file (format from the extension)\n"
     "  demo -o DIR            write the built-in demo pair as two BVH files\n"
-    "  analyze A B [C ...]    segment performances into basic motions and styles (JSON)\n"
+    "  analyse A B [C ...]    segment performances into basic motions and styles (JSON)\n"
     "  blend A B [C ...] -o F blend performances by stop time, stop pose and style\n"
     "  figure A B [C ...] -o F the analysis graphs as an SVG figure\n"
     "  stability partners|variants FILES...  the segmentation's stability figures (JSON)\n"
@@ -34,7 +34,9 @@ int main(int argc, char** argv) {
   if (command == "info") return kosei::cli::run_info(args);
   if (command == "convert") return kosei::cli::run_convert(args);
   if (command == "demo") return kosei::cli::run_demo(args);
-  if (command == "analyze") return kosei::cli::run_analyze(args);
+  // "analyze", the American spelling, is accepted for the scripts written before kosei settled
+  // on British spelling (README "Command line").
+  if (command == "analyse" || command == "analyze") return kosei::cli::run_analyse(args);
   if (command == "blend") return kosei::cli::run_blend(args);
   if (command == "figure") return kosei::cli::run_figure(args);
   if (command == "stability") return kosei::cli::run_stability(args);

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "cli/analyze_command.h"
+#include "cli/analyse_command.h"
 #include "cli/args.h"
 #include "cli/blend_command.h"
 #include "cli/commands.h"
@@ -30,7 +30,7 @@ const std::string kUsage =
     "  inputs are written as absolute paths.\n"
     "options:\n"
     "  -o M.jsonl             write the manifest to M.jsonl (default: stdout)\n"
-    "  --command C            analyze (default) or blend\n"
+    "  --command C            analyse (default) or blend\n"
     "  --output NAME          blend: the blend's file name in each task's folder (.bvh, .glb\n"
     "                         or .gltf; default blend.bvh)\n"
     "  -- ARGS...             every task's args: the command's options, e.g.\n"
@@ -71,8 +71,8 @@ Result<std::vector<std::string>> expand_inputs(const std::vector<std::string>& n
 // Checks --command and --output.
 bool check_task_settings(const std::string& command, const std::string& output,
                          std::string& error) {
-  if (command != "analyze" && command != "blend") {
-    error = "--command must be analyze or blend, got '" + command + "'";
+  if (command != "analyse" && command != "blend") {
+    error = "--command must be analyse or blend, got '" + command + "'";
     return false;
   }
   if (!output.empty() && (command != "blend" || !valid_output_name(output))) {
@@ -92,7 +92,7 @@ bool check_task_args(const std::string& command, const std::vector<std::string>&
       return false;
     }
   auto parsed =
-      parse_args(task_args, command == "blend" ? blend_arg_spec() : analyze_arg_spec(), error);
+      parse_args(task_args, command == "blend" ? blend_arg_spec() : analyse_arg_spec(), error);
   if (parsed && !parsed->positional.empty()) {
     error = "the task args hold a file, '" + parsed->positional[0] + "': give files before --";
     return false;
@@ -133,7 +133,8 @@ int run_manifest(const std::vector<std::string>& raw) {
   auto args = parse_args(own, {{"-o", "--command", "--output", "--pattern"}, {}}, error);
   if (!args) return usage_error(error, kUsage);
   if (args->positional.empty()) return usage_error("manifest needs a design", kUsage);
-  const std::string command = args->value("--command").value_or("analyze");
+  std::string command = args->value("--command").value_or("analyse");
+  if (command == "analyze") command = "analyse";  // the American spelling, accepted
   const std::string output = args->value("--output").value_or("");
   if (!check_task_settings(command, output, error) || !check_task_args(command, task_args, error))
     return usage_error(error, kUsage);

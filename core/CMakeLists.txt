@@ -12,7 +12,7 @@
 #   formats    BVH, glTF/GLB, load_motion()/save_motion() (TinyGLTF private here)
 #   prepare    mirroring, link normalisation, retargeting, floor alignment
 #   analysis   effector velocities, DTW, Gaussian mixture, segmentation, decomposition, style
-#              magnitude, analyze()
+#              magnitude, analyse()
 #   synthesis  blend ratios and their editing, the synthesiser
 #   contacts   ground contacts, contact metrics, foot clean-up, blend contacts and clean-up
 #   figures    SVG document, plot geometry, the paper's figures

@@ -5,7 +5,7 @@
     ... --reference ../shared/data/bandai-styles/wave-both-hands/dataset-2_wave-both-hands_normal_020.bvh
 
 A starting point for a study: every pair of takes (or every take against --reference) is analysed
-with ``kosei.analyze`` (the same analysis as ``kosei-cli analyze``), and OUTDIR receives
+with ``kosei.analyse`` (the same analysis as ``kosei-cli analyse``), and OUTDIR receives
 
   figure7.png  one pair (--pair, default the first): each dancer's effector speed over its own
                time, and both along the common DTW timeline (the paper's figure 7)
@@ -244,12 +244,12 @@ def main(argv):
         options = dict(effector=args.effector, segments=args.segments,
                        mirror=[1] if args.mirror else [])
         for i, j in pairs:
-            a = kosei.analyze([motions[i], motions[j]], names=[takes[i], takes[j]], **options)
+            a = kosei.analyse([motions[i], motions[j]], names=[takes[i], takes[j]], **options)
             rows.append(summary_row(a, takes[i], takes[j]))
             if (i, j) == shown:
                 drawn = a
         if drawn is None:  # --pair named a pair outside the design
-            drawn = kosei.analyze([motions[shown[0]], motions[shown[1]]],
+            drawn = kosei.analyse([motions[shown[0]], motions[shown[1]]],
                                   names=[takes[shown[0]], takes[shown[1]]], **options)
     except (OSError, ValueError) as e:  # kosei.Error is a ValueError
         print("analyse_folder: %s" % e, file=sys.stderr)

@@ -1,4 +1,4 @@
-// kosei.analyze() and kosei.Analysis: the core analysis (the one kosei-cli analyze runs), its
+// kosei.analyse() and kosei.Analysis: the core analysis (the one kosei-cli analyse runs), its
 // curves and boundaries as numpy arrays, and its JSON exactly as the CLI writes it.
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -30,7 +30,7 @@ std::vector<BodyPart> effectors_from(const std::string& name, const char* option
   return std::move(*parts);
 }
 
-struct AnalyzeArgs {
+struct AnalyseArgs {
   std::vector<int> mirror;
   int reference = 0;
   std::string effector = "left_hand";
@@ -42,7 +42,7 @@ struct AnalyzeArgs {
   int threads = 0;
 };
 
-AnalysisOptions options_from(const AnalyzeArgs& a, int count) {
+AnalysisOptions options_from(const AnalyseArgs& a, int count) {
   AnalysisOptions o;
   for (int k : a.mirror) {
     if (k < 0 || k >= count)
@@ -65,10 +65,10 @@ AnalysisOptions options_from(const AnalyzeArgs& a, int count) {
 }
 
 SharedAnalysis run_analysis(const std::vector<const Motion*>& motions,
-                            std::optional<std::vector<std::string>> names, const AnalyzeArgs& a) {
+                            std::optional<std::vector<std::string>> names, const AnalyseArgs& a) {
   const int count = static_cast<int>(motions.size());
   if (names && static_cast<int>(names->size()) != count)
-    throw_error("analyze: " + std::to_string(names->size()) + " names for " +
+    throw_error("analyse: " + std::to_string(names->size()) + " names for " +
                 std::to_string(count) + " motions");
   const AnalysisOptions o = options_from(a, count);
   std::vector<NamedMotion> inputs;
@@ -76,7 +76,7 @@ SharedAnalysis run_analysis(const std::vector<const Motion*>& motions,
     inputs.push_back({names ? (*names)[k] : "performer " + std::to_string(k), *motions[k]});
   Result<Analysis> r = [&] {
     py::gil_scoped_release unlocked;  // other Python threads (Dask workers) run meanwhile
-    return analyze(std::move(inputs), o);
+    return analyse(std::move(inputs), o);
   }();
   return std::make_shared<Analysis>(value(std::move(r)));
 }
@@ -122,7 +122,7 @@ const Analysis& of(const py::object& self) {
 
 void bind_analysis_class(py::module_& m) {
   py::class_<Analysis, SharedAnalysis>(m, "Analysis",
-                                       "The result of kosei.analyze(); arrays are read-only views.")
+                                       "The result of kosei.analyse(); arrays are read-only views.")
       .def_property_readonly("reference", [](const Analysis& a) { return a.reference; })
       .def_property_readonly("fps", [](const Analysis& a) { return a.fps; })
       .def_property_readonly("names",
@@ -231,7 +231,7 @@ void bind_analysis_class(py::module_& m) {
             o.timings = timings;
             return analysis_json(a, o).dump(1);
           },
-          py::arg("timings") = false, "The analysis JSON that kosei-cli analyze writes.");
+          py::arg("timings") = false, "The analysis JSON that kosei-cli analyse writes.");
 }
 
 }  // namespace
@@ -239,12 +239,12 @@ void bind_analysis_class(py::module_& m) {
 void bind_analysis(py::module_& m) {
   bind_analysis_class(m);
   m.def(
-      "analyze",
+      "analyse",
       [](const std::vector<const Motion*>& motions, std::optional<std::vector<std::string>> names,
          std::vector<int> mirror, int reference, std::string effector, std::string align_on,
          std::optional<double> alpha, std::optional<double> beta, std::optional<int> band,
          int segments, std::optional<double> smoothing, bool per_part, int threads) {
-        AnalyzeArgs a{std::move(mirror),
+        AnalyseArgs a{std::move(mirror),
                       reference,
                       std::move(effector),
                       std::move(align_on),
@@ -262,9 +262,12 @@ void bind_analysis(py::module_& m) {
       py::arg("alpha") = py::none(), py::arg("beta") = py::none(), py::arg("band") = py::none(),
       py::arg("segments") = 0, py::arg("smoothing") = py::none(), py::arg("per_part") = false,
       py::arg("threads") = 0,
-      "Analyses two or more performances of one dance, with kosei-cli analyze's options "
+      "Analyses two or more performances of one dance, with kosei-cli analyse's options "
       "(mirror = --mirror, effector = --effector, align_on = --align-on, segments = --segments, "
       "0 automatic, ...). Errors raise kosei.Error.");
+  // kosei spells British (analyse, synthesise, colour); the American spelling of the two entry
+  // points a script calls first stays an alias, as kosei-cli's "analyze" command does.
+  m.attr("analyze") = m.attr("analyse");
 }
 
 }  // namespace kosei::python

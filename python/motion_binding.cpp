@@ -150,7 +150,7 @@ void bind_motion(py::module_& m) {
       .def_property_readonly("joint_count", &Motion::joint_count)
       .def(
           "mirrored", [](const Motion& s) { return mirror_motion(s, find_body_map(s.skeleton)); },
-          "Its left/right mirror image (as analyze(mirror=...) mirrors a performer): every "
+          "Its left/right mirror image (as analyse(mirror=...) mirrors a performer): every "
           "joint takes its partner's reflected data, the root path is reflected across the "
           "sagittal plane. Mirroring twice gives back the motion to rounding.")
       .def(

@@ -49,7 +49,7 @@ void AnalysisRunner::start(AnalysisRequest request) {
   request.options.progress = [this](double done) { progress_ = done; };
   worker_ = std::jthread([this, job = job_.get(), request = std::move(request)]() mutable {
     const auto begin = std::chrono::steady_clock::now();
-    Result<Analysis> result = analyze(std::move(request.performers), request.options);
+    Result<Analysis> result = analyse(std::move(request.performers), request.options);
     const std::chrono::duration<double> took = std::chrono::steady_clock::now() - begin;
     const std::lock_guard lock(mutex_);
     job->result.emplace(std::move(result));

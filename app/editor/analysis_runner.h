@@ -1,4 +1,4 @@
-// Runs core's analyze() on a worker thread so the UI never waits for it. The app submits a job
+// Runs core's analyse() on a worker thread so the UI never waits for it. The app submits a job
 // whenever the inputs (performers, mirroring, AnalysisSettings) change; a job submitted while
 // another runs waits and replaces any older waiting job, and a finished job whose inputs are no
 // longer the latest is dropped. The finished Analysis (or its error) is handed to the UI thread
@@ -49,7 +49,7 @@ class AnalysisRunner {
   AnalysisRunner() = default;
   AnalysisRunner(const AnalysisRunner&) = delete;
   AnalysisRunner& operator=(const AnalysisRunner&) = delete;
-  // Waits for a running job (analyze() cannot be interrupted).
+  // Waits for a running job (analyse() cannot be interrupted).
   ~AnalysisRunner();
 
   // Starts an analysis of `state` when analysis_key(state) differs from the last submitted one
@@ -66,7 +66,7 @@ class AnalysisRunner {
   struct Job {
     std::optional<Result<Analysis>> result;  // set by the worker under mutex_
     std::chrono::steady_clock::time_point started;
-    double seconds = 0.0;  // wall time of analyze(), set by the worker
+    double seconds = 0.0;  // wall time of analyse(), set by the worker
   };
   void start(AnalysisRequest request);
   void publish_finished(AppState& state);

@@ -1,6 +1,6 @@
 # kosei_core_analysis: the paper's section 4.2: effector velocities, DTW, the Gaussian mixture,
 # curve peaks, segmentation and its confidence, decomposition and its style magnitude, time warps,
-# analyze().
+# analyse().
 kosei_core_layer(analysis
   SOURCES
     analysis.cpp boundary_confidence.cpp curve_peaks.cpp decomposition.cpp dtw.cpp

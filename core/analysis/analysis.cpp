@@ -383,7 +383,7 @@ std::optional<std::vector<BodyPart>> limb_effectors(const std::string& name) {
   return std::vector<BodyPart>{part};
 }
 
-Result<Analysis> analyze(std::vector<NamedMotion> inputs, const AnalysisOptions& o) {
+Result<Analysis> analyse(std::vector<NamedMotion> inputs, const AnalysisOptions& o) {
   const int k_count = static_cast<int>(inputs.size());
   if (Status s = validate_options(k_count, o); !s) return s.error();
   Analysis a;

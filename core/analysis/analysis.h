@@ -1,7 +1,7 @@
 // The paper's analysis (section 4.2, NOTES "Analysis" 1-5) from K >= 2 performances of one dance
 // to a common segmentation, every performer's own stop times, and each performer's basic motion
 // and style. One job: explicit inputs and options in, an Analysis out; the app, the CLI and the
-// tests all call analyze().
+// tests all call analyse().
 //
 // Stages, in order:
 //  1. prepare: mirror the performers asked for, resample to the reference's frame rate, normalise
@@ -52,7 +52,7 @@ inline constexpr std::array<BodyPart, 4> kLimbParts = {BodyPart::LeftHand, BodyP
 // any other name.
 std::optional<std::vector<BodyPart>> limb_effectors(const std::string& name);
 
-// The mixture options analyze() uses by default, in samples at 120 Hz (scaled to the analysis
+// The mixture options analyse() uses by default, in samples at 120 Hz (scaled to the analysis
 // frame rate): the narrowest Gaussian has sigma 3 samples (25 ms, a bell 60 ms wide at half
 // height: the wave strokes of the Bandai takes last about 200 ms, a capture spike less), the
 // peaks are found on the curve smoothed by 2 samples (17 ms, the velocities' own smoothing).
@@ -70,8 +70,8 @@ struct BaselineOptions {
   double min_separation_s = 0.1;     // a minimum this close to the previous boundary is ignored
 };
 
-// Called by analyze() after each stage with the fraction of the work done (0..1, increasing;
-// 1 when finished), on analyze()'s thread. For progress bars; it must not throw.
+// Called by analyse() after each stage with the fraction of the work done (0..1, increasing;
+// 1 when finished), on analyse()'s thread. For progress bars; it must not throw.
 using AnalysisProgress = std::function<void(double done)>;
 
 // The automatic AnalysisOptions::threads uses every core from this many frames x joints in one
@@ -207,7 +207,7 @@ struct Analysis {
 // Runs the analysis. Errors: fewer than two performers, a reference or mirror index out of range,
 // an invalid motion, a body map without waist, hands and feet (naming the performer), skeletons
 // that cannot be normalised onto the reference, invalid options.
-Result<Analysis> analyze(std::vector<NamedMotion> performers, const AnalysisOptions& options = {});
+Result<Analysis> analyse(std::vector<NamedMotion> performers, const AnalysisOptions& options = {});
 
 // Merges warping paths into a timeline (exposed for tests). paths[k] aligns the reference
 // (path step .i) with performer k (.j); paths[reference] is ignored (may be empty). For one other

@@ -17,7 +17,7 @@ DemoPerformer make_performer(const DemoPerformerSpec& spec, const DemoOptions& o
                              std::uint64_t noise_seed) {
   DemoPerformer p;
   p.name = spec.name;
-  p.motion = synthesize_demo_motion(spec, fps);
+  p.motion = generate_demo_motion(spec, fps);
   p.truth = demo_truth(spec, fps, p.motion.frame_count);
   add_demo_noise(p.motion, options.noise_mm, noise_seed);
   return p;

@@ -235,7 +235,7 @@ int frame_count_of(const DemoPerformerSpec& spec, double fps) {
 
 }  // namespace
 
-Motion synthesize_demo_motion(const DemoPerformerSpec& spec, double fps) {
+Motion generate_demo_motion(const DemoPerformerSpec& spec, double fps) {
   const Context c = make_context(spec);
   Motion m;
   m.skeleton = c.skeleton;

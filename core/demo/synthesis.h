@@ -10,7 +10,7 @@ namespace kosei {
 
 // The noise-free motion of `spec` at `fps` (> 0) frames per second: (duration * fps + 1) frames,
 // root and joint rotations sign-continuous from frame to frame.
-Motion synthesize_demo_motion(const DemoPerformerSpec& spec, double fps);
+Motion generate_demo_motion(const DemoPerformerSpec& spec, double fps);
 
 // The ground truth of `spec` at `fps`: key times (seconds, the first 0, the last the duration) and
 // per body part the stop frames, strictly increasing from 0 to frame_count - 1. Waist, chest,

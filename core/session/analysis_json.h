@@ -1,4 +1,4 @@
-// The analysis as JSON (what `kosei-cli analyze` writes).
+// The analysis as JSON (what `kosei-cli analyse` writes).
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -69,8 +69,9 @@ std::string task_from_json(const nlohmann::json& j, BatchTask& task) {
   if (!valid_task_id(task.id))
     return "bad id \"" + task.id +
            "\": letters, digits, '.', '_' and '-', not starting with '.', at most 200 characters";
-  if (task.command != "analyze" && task.command != "blend")
-    return "\"command\" must be \"analyze\" or \"blend\", got \"" + task.command + "\"";
+  if (task.command == "analyze") task.command = "analyse";  // the American spelling, accepted
+  if (task.command != "analyse" && task.command != "blend")
+    return "\"command\" must be \"analyse\" or \"blend\", got \"" + task.command + "\"";
   if (j.contains("output") && task.command != "blend") return "\"output\" is for blend tasks";
   if (j.contains("output") && !valid_output_name(task.output))
     return "bad output \"" + task.output + "\": a file name ending in .bvh, .glb or .gltf";

@@ -1,12 +1,12 @@
 // Batch manifests: the tasks `kosei-cli batch` runs, one JSON object per line (JSON lines).
 //
-//   {"id": "normal_001--feminine_001", "command": "analyze",
+//   {"id": "normal_001--feminine_001", "command": "analyse",
 //    "inputs": ["walk_normal_001.bvh", "walk_feminine_001.bvh"], "args": ["--segments", "8"]}
 //
 // (one line in the file). Keys:
 //   id       required; names the task's folder under the batch's output folder: letters, digits,
 //            '.', '_' and '-', not starting with '.', at most 200 characters, unique in the file
-//   command  "analyze" (default) or "blend"
+//   command  "analyse" (default) or "blend"
 //   inputs   the motion files, in performer order; relative paths are relative to the manifest's
 //            folder, absolute ones are used as written
 //   args     optional: further kosei-cli arguments of the command, exactly as on its command line
@@ -34,7 +34,7 @@ struct BatchTask {
   int index = 0;  // among the manifest's tasks, from 0
   int line = 0;   // 1-based line in the manifest (0 for a task not read from a file)
   std::string id;
-  std::string command = "analyze";  // "analyze" or "blend"
+  std::string command = "analyse";  // "analyse" or "blend"
   std::vector<std::string> inputs;  // as written (manifest_line) or resolved (parse_manifest)
   std::vector<std::string> args;
   std::string output;  // blend only; empty: "blend.bvh"

@@ -2,7 +2,7 @@
 // tasks (batch_manifest.h) for `kosei-cli manifest`. Each task gets the inputs of one pair and an
 // id made of the two files' names without folder and extension, joined by "--" (characters an id
 // may not hold become '_'; a repeated id gets "-2", "-3", ... appended). Tasks keep the order of
-// `files` (pairs (0,1), (0,2), ..., (1,2), ...); command "analyze", no args.
+// `files` (pairs (0,1), (0,2), ..., (1,2), ...); command "analyse", no args.
 #pragma once
 
 #include <string>

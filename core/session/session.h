@@ -1,6 +1,6 @@
 // Session files: the inputs, the analysis options and every blend ratio, so that a user (the app
 // or `kosei-cli blend --session`) comes back to the same blend. Loading a saved session and
-// re-analysing gives the same analysis (analyze() is deterministic), and synthesising its ratios
+// re-analysing gives the same analysis (analyse() is deterministic), and synthesising its ratios
 // gives the same blend, bit for bit.
 //
 // Format (JSON, version 1):

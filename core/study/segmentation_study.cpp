@@ -251,7 +251,7 @@ Result<PartnerStudy> partner_study(const std::vector<NamedMotion>& takes,
     for (int k : group) inputs.push_back(takes[k]);
     AnalysisOptions options = analysis;
     options.reference = 0;
-    auto result = analyze(std::move(inputs), options);
+    auto result = analyse(std::move(inputs), options);
     if (!result) return result.error();
     ++study.analyses;
     for (size_t slot = 0; slot < group.size(); ++slot) {
@@ -271,7 +271,7 @@ Result<std::vector<VariantAgreement>> variant_study(const std::vector<NamedMotio
                                                     const std::vector<Variant>& variants,
                                                     const AnalysisOptions& analysis,
                                                     double tolerance_s) {
-  auto base = analyze(original, analysis);
+  auto base = analyse(original, analysis);
   if (!base) return base.error();
   std::vector<VariantAgreement> out;
   const Variant same = unchanged(original, "original");
@@ -280,7 +280,7 @@ Result<std::vector<VariantAgreement>> variant_study(const std::vector<NamedMotio
                  method_agreement(*base, *base, same, tolerance_s, BoundaryMethod::SpeedMinima),
                  alignment_differences(*base, *base, same)});
   for (const Variant& v : variants) {
-    auto changed = analyze(v.inputs, analysis);
+    auto changed = analyse(v.inputs, analysis);
     if (!changed) return changed.error();
     out.push_back({v.name,
                    method_agreement(*base, *changed, v, tolerance_s, BoundaryMethod::Mixture),
@@ -359,7 +359,7 @@ Result<double> warp_recovery_rms_frames(const NamedMotion& motion, const TimeWar
   AnalysisOptions o = analysis;
   o.reference = 0;
   o.mirrored.clear();  // a copy of itself: mirroring one of them would only break the match
-  auto a = analyze(std::move(pair), o);
+  auto a = analyse(std::move(pair), o);
   if (!a) return a.error();
   const double dt = a->performers[0].motion.frame_time;
   double sum = 0.0;

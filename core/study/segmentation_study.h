@@ -83,7 +83,7 @@ struct PartnerStudyOptions {
 
 // Every take analysed in every group of `group_size` takes (all subsets up to max_groups, the
 // lowest index the reference), each take's stop times compared across the groups it was in.
-// Errors: those of analyze(), fewer takes than group_size.
+// Errors: those of analyse(), fewer takes than group_size.
 Result<PartnerStudy> partner_study(const std::vector<NamedMotion>& takes,
                                    const AnalysisOptions& analysis,
                                    const PartnerStudyOptions& options = {});

@@ -1,5 +1,5 @@
 // End-to-end tests of `kosei-cli manifest`, `batch` and `batch-summary` on the shared captures:
-// results equal to `analyze` and `blend`, re-runs that skip finished work and redo the rest,
+// results equal to `analyse` and `blend`, re-runs that skip finished work and redo the rest,
 // failures recorded without stopping the batch, shards, and the summary table.
 #include <gtest/gtest.h>
 
@@ -78,7 +78,7 @@ CliRun batch(const fs::path& manifest, const fs::path& out, const std::string& e
   return cli("batch " + quoted(manifest) + " -o " + quoted(out) + extra);
 }
 
-TEST(CliBatch, ResultsEqualAnalyzeOnTheSamePair) {
+TEST(CliBatch, ResultsEqualAnalyseOnTheSamePair) {
   REQUIRE_CAPTURES();
   const fs::path dir = testing::temp_dir("batch-equal");
   testing::write_text_file(dir / "m.jsonl", corpus_manifest());
@@ -89,16 +89,16 @@ TEST(CliBatch, ResultsEqualAnalyzeOnTheSamePair) {
   const auto tasks = load_manifest((dir / "m.jsonl").string());
   ASSERT_TRUE(tasks.ok());
   for (const BatchTask& t : *tasks) {
-    std::string args = "analyze";
+    std::string args = "analyse";
     for (const std::string& a : t.inputs) args += " " + quoted(a);
     for (const std::string& a : t.args) args += " " + quoted(a);
-    const CliRun analyze = cli(args);
-    ASSERT_EQ(analyze.exit_code, 0) << analyze.err;
-    EXPECT_EQ(testing::file_bytes(dir / "out" / t.id / "analysis.json"), analyze.out) << t.id;
+    const CliRun analyse = cli(args);
+    ASSERT_EQ(analyse.exit_code, 0) << analyse.err;
+    EXPECT_EQ(testing::file_bytes(dir / "out" / t.id / "analysis.json"), analyse.out) << t.id;
     const auto record = json_file(dir / "out" / t.id / "task.json");
     EXPECT_EQ(record["status"], "ok");
     EXPECT_EQ(record["hash"], t.hash);
-    const auto analysis = nlohmann::json::parse(analyze.out);
+    const auto analysis = nlohmann::json::parse(analyse.out);
     const auto& figures = record["figures"];
     EXPECT_EQ(figures["segment_count"], analysis["segment_count"]);
     EXPECT_EQ(figures["dtw_costs"][0], analysis["alignments"][1]["cost"]);
@@ -376,7 +376,7 @@ TEST(CliManifest, DesignsGiveTheExpectedPairCounts) {
   const auto waves = lines("pairs " + quoted(kWaves));
   EXPECT_EQ(waves.size(), 55u);
   for (const BatchTask& t : waves) {
-    EXPECT_EQ(t.command, "analyze");
+    EXPECT_EQ(t.command, "analyse");
     EXPECT_TRUE(fs::path(t.inputs[0]).is_absolute());
     EXPECT_TRUE(fs::exists(t.inputs[0]));
   }
@@ -407,7 +407,7 @@ TEST(CliManifest, RefusesBadDesignsAndOptions) {
       {"groups --pattern '(' " + walks, "'(' is not a regular expression"},
       {"reference " + walks, "reference needs a file REF"},
       {"pairs /nonexistent/folder", "/nonexistent/folder: no such file or folder"},
-      {"pairs " + walks + " --command render", "--command must be analyze or blend"},
+      {"pairs " + walks + " --command render", "--command must be analyse or blend"},
       {"pairs " + walks + " --output x.bvh", "--output needs --command blend"},
       {"pairs " + walks + " -- --frobnicate", "unknown option '--frobnicate'"},
       {"pairs " + walks + " -- -o x.json", "the task args may not hold -o"},

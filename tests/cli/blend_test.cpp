@@ -65,7 +65,7 @@ TEST(CliBlend, RatioOneGivesBackThePreparedFirstPerformer) {
   ASSERT_TRUE(blended.ok()) << blended.error().what();
   AnalysisOptions o;
   o.mirrored = {1};
-  auto a = analyze({{kSalsaA, load_bvh(kSalsaA).value()}, {kSalsaB, load_bvh(kSalsaB).value()}}, o);
+  auto a = analyse({{kSalsaA, load_bvh(kSalsaA).value()}, {kSalsaB, load_bvh(kSalsaB).value()}}, o);
   ASSERT_TRUE(a.ok());
   const Motion& prepared = a->performers[0].motion;
   ASSERT_EQ(blended->frame_count, prepared.frame_count);

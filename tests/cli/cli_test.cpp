@@ -123,13 +123,13 @@ TEST(Cli, DemoWritesThePairAndItsGroundTruth) {
   EXPECT_EQ(j["performers"][0]["stop_frames"]["left_hand"].front(), 0);
 }
 
-TEST(Cli, AnalyzeWritesTheDocumentedJson) {
-  const auto dir = testing::temp_dir("cli-analyze");
+TEST(Cli, AnalyseWritesTheDocumentedJson) {
+  const auto dir = testing::temp_dir("cli-analyse");
   ASSERT_EQ(cli("demo -o " + quoted(dir.string())).exit_code, 0);
   const std::string a = (dir / "performer-a.bvh").string();
   const std::string b = (dir / "performer-b.bvh").string();
   const std::string out = (dir / "analysis.json").string();
-  const CliRun r = cli("analyze " + quoted(a) + " " + quoted(b) + " --timings -o " + quoted(out));
+  const CliRun r = cli("analyse " + quoted(a) + " " + quoted(b) + " --timings -o " + quoted(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(out);
   const auto j = nlohmann::json::parse(in);
@@ -163,34 +163,46 @@ TEST(Cli, AnalyzeWritesTheDocumentedJson) {
   EXPECT_GT(j["peak_rss_mb"].get<double>(), 0.0);
 }
 
-TEST(Cli, AnalyzeRefusesBadOptionsAndNeverOverwritesAnInput) {
-  const auto dir = testing::temp_dir("cli-analyze-bad");
+// "analyze" (American spelling) is an alias of "analyse": the same bytes.
+TEST(Cli, AnalyzeIsAnAliasOfAnalyse) {
+  const auto dir = testing::temp_dir("cli-analyze-alias");
+  ASSERT_EQ(cli("demo -o " + quoted(dir.string())).exit_code, 0);
+  const std::string pair =
+      quoted((dir / "performer-a.bvh").string()) + " " + quoted((dir / "performer-b.bvh").string());
+  ASSERT_EQ(cli("analyse " + pair + " -o " + quoted(dir / "british.json")).exit_code, 0);
+  const CliRun r = cli("analyze " + pair + " -o " + quoted(dir / "american.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(testing::file_bytes(dir / "american.json"), testing::file_bytes(dir / "british.json"));
+}
+
+TEST(Cli, AnalyseRefusesBadOptionsAndNeverOverwritesAnInput) {
+  const auto dir = testing::temp_dir("cli-analyse-bad");
   ASSERT_EQ(cli("demo -o " + quoted(dir.string())).exit_code, 0);
   const std::string a = quoted((dir / "performer-a.bvh").string());
   const std::string b = quoted((dir / "performer-b.bvh").string());
-  CliRun r = cli("analyze " + a + " " + b + " --mirror 2");
+  CliRun r = cli("analyse " + a + " " + b + " --mirror 2");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--mirror needs a performer index from 0 to 1, got '2'"), std::string::npos)
       << r.err;
-  r = cli("analyze " + a + " " + b + " --effector nose");
+  r = cli("analyse " + a + " " + b + " --effector nose");
   EXPECT_EQ(r.exit_code, 2);
-  r = cli("analyze " + a + " " + b + " --segments 0");
+  r = cli("analyse " + a + " " + b + " --segments 0");
   EXPECT_EQ(r.exit_code, 2);
-  r = cli("analyze " + a);
+  r = cli("analyse " + a);
   EXPECT_EQ(r.exit_code, 2);
   const auto before = std::filesystem::file_size(dir / "performer-b.bvh");
-  r = cli("analyze " + a + " " + b + " -o " + b);
+  r = cli("analyse " + a + " " + b + " -o " + b);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("refusing to overwrite an input file"), std::string::npos) << r.err;
   EXPECT_EQ(std::filesystem::file_size(dir / "performer-b.bvh"), before);
 }
 
-TEST(Cli, AnalyzeThreePerformersPerPart) {
-  const auto dir = testing::temp_dir("cli-analyze-3");
+TEST(Cli, AnalyseThreePerformersPerPart) {
+  const auto dir = testing::temp_dir("cli-analyse-3");
   ASSERT_EQ(cli("demo -o " + quoted(dir.string())).exit_code, 0);
   const std::string a = quoted((dir / "performer-a.bvh").string());
   const std::string b = quoted((dir / "performer-b.bvh").string());
-  const CliRun r = cli("analyze " + a + " " + b + " " + a + " --per-part --segments 12");
+  const CliRun r = cli("analyse " + a + " " + b + " " + a + " --per-part --segments 12");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["performers"].size(), 3u);

@@ -53,7 +53,7 @@ def write_manifest(folder):
                    capture_output=True)
     subprocess.run([CLI, "manifest", "pairs", *WAVES, "-o", waves, "--", "--segments", "6"],
                    check=True, capture_output=True)
-    missing = json.dumps({"id": "walk--missing", "command": "analyze",
+    missing = json.dumps({"id": "walk--missing", "command": "analyse",
                           "inputs": [WALKS[0], os.path.join(folder, "no-such-take.bvh")],
                           "args": []})
     lines = read_lines(walks) + [missing] + read_lines(waves)

@@ -53,7 +53,7 @@ def entries(weights, count):
 def cli_json(*args):
     with tempfile.TemporaryDirectory() as d:
         out = os.path.join(d, "a.json")
-        subprocess.run([CLI, "analyze", *args, "-o", out], check=True, capture_output=True)
+        subprocess.run([CLI, "analyse", *args, "-o", out], check=True, capture_output=True)
         with open(out) as f:
             return json.load(f)
 
@@ -118,7 +118,7 @@ class AnalysisTest(unittest.TestCase):
     def test_salsa_equals_the_cli(self):
         require(SALSA)
         cli = cli_json(*SALSA, "--mirror", "1")
-        a = kosei.analyze([kosei.load(p) for p in SALSA], names=SALSA, mirror=[1])
+        a = kosei.analyse([kosei.load(p) for p in SALSA], names=SALSA, mirror=[1])
         self.assertEqual(json.loads(a.to_json()), cli)
         for k in range(2):
             np.testing.assert_array_equal(a.stop_frames[k], cli["performers"][k]["segment_frames"])
@@ -138,13 +138,13 @@ class AnalysisTest(unittest.TestCase):
     def test_three_performers_and_options_equal_the_cli(self):
         require(WAVE)
         cli = cli_json(*WAVE, "--reference", "1", "--effector", "right_hand", "--alpha", "0.3")
-        a = kosei.analyze([kosei.load(p) for p in WAVE], names=WAVE, reference=1,
+        a = kosei.analyse([kosei.load(p) for p in WAVE], names=WAVE, reference=1,
                           effector="right_hand", alpha=0.3)
         self.assertEqual(json.loads(a.to_json()), cli)
 
     def test_timeline_and_performer_speeds_make_the_speed_curve(self):
         require(WAVE)
-        a = kosei.analyze([kosei.load(p) for p in WAVE], names=WAVE, reference=1)
+        a = kosei.analyse([kosei.load(p) for p in WAVE], names=WAVE, reference=1)
         cli = cli_json(*WAVE, "--reference", "1")
         t = a.timeline
         self.assertEqual((t.dtype, t.shape), (np.int32, (len(a.speed_curve), 3)))
@@ -160,20 +160,20 @@ class AnalysisTest(unittest.TestCase):
 
     def test_views_outlive_the_analysis_object(self):
         require(WAVE[:2])
-        curve = kosei.analyze([kosei.load(p) for p in WAVE[:2]]).speed_curve
+        curve = kosei.analyse([kosei.load(p) for p in WAVE[:2]]).speed_curve
         self.assertTrue(np.all(np.isfinite(curve)))  # the view keeps its analysis alive
 
     def test_bad_options_raise_not_crash(self):
         require(WAVE[:2])
         ms = [kosei.load(p) for p in WAVE[:2]]
         with self.assertRaisesRegex(kosei.Error, "alpha"):
-            kosei.analyze(ms, alpha=1.0)
+            kosei.analyse(ms, alpha=1.0)
         with self.assertRaisesRegex(kosei.Error, "effector must be"):
-            kosei.analyze(ms, effector="tail")
+            kosei.analyse(ms, effector="tail")
         with self.assertRaisesRegex(kosei.Error, "mirror needs performer indices"):
-            kosei.analyze(ms, mirror=[2])
+            kosei.analyse(ms, mirror=[2])
         with self.assertRaises(kosei.Error):
-            kosei.analyze(ms[:1])
+            kosei.analyse(ms[:1])
 
 
 class SynthesisTest(unittest.TestCase):
@@ -220,7 +220,7 @@ class SynthesisTest(unittest.TestCase):
 
     def test_salsa_uniform_ratios_equal_the_cli(self):
         require(SALSA)
-        a = kosei.analyze([kosei.load(p) for p in SALSA], names=SALSA, mirror=[1])
+        a = kosei.analyse([kosei.load(p) for p in SALSA], names=SALSA, mirror=[1])
         with tempfile.TemporaryDirectory() as d:
             out = os.path.join(d, "blend.bvh")
             summary = cli_blend(SALSA, ["--mirror", "1", "--stop-time", "0.8", "--stop-pose",
@@ -230,13 +230,14 @@ class SynthesisTest(unittest.TestCase):
             self.assert_same_blend(blend, out, summary, SALSA)
             self.assertTrue(blend.contacts["cleanup"])
             self.assertGreater(blend.contacts["cleanup_strength"], 0.0)
-            # synthesise() and its alias give that motion.
+            # synthesise() and its alias give that motion; analyze is analyse.
+            self.assertIs(kosei.analyze, kosei.analyse)
             for f in (kosei.synthesise, kosei.synthesize):
                 np.testing.assert_array_equal(f(a, r).rotations, blend.motion.rotations)
 
     def test_salsa_per_segment_ratios_equal_a_cli_session(self):
         require(SALSA)
-        a = kosei.analyze([kosei.load(p) for p in SALSA], names=SALSA, mirror=[1])
+        a = kosei.analyse([kosei.load(p) for p in SALSA], names=SALSA, mirror=[1])
         b = a.ratio_shape["body_segments"]
         self.assertGreaterEqual(b, 4)
         r = (kosei.Ratios(stop_time=0.7, stop_pose=[0.4, 0.6], style=0.5, contact_cleanup=False)
@@ -268,7 +269,7 @@ class SynthesisTest(unittest.TestCase):
     def test_wave_takes_equal_the_cli(self):
         require(WAVE[:2])
         pair = WAVE[:2]
-        a = kosei.analyze([kosei.load(p) for p in pair], names=pair)
+        a = kosei.analyse([kosei.load(p) for p in pair], names=pair)
         b = a.ratio_shape["body_segments"]
         with tempfile.TemporaryDirectory() as d:
             out = os.path.join(d, "equal.bvh")
@@ -293,7 +294,7 @@ class SynthesisTest(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             # Per-part: a limb's list is addressed by its name, as the session's "limbs" are.
             pair = WAVE[:2]
-            a = kosei.analyze([kosei.load(p) for p in pair], names=pair, per_part=True)
+            a = kosei.analyse([kosei.load(p) for p in pair], names=pair, per_part=True)
             limbs = a.ratio_shape["limb_segments"]
             self.assertEqual(len(limbs), 4)
             session = self.analysis_and_session(pair, ["--per-part"], d)
@@ -317,7 +318,7 @@ class SynthesisTest(unittest.TestCase):
                 kosei.blend(a, kosei.Ratios().set("style", limbs[1], 0.5, part="right_hand"))
 
             # Three performers: one weight each.
-            a3 = kosei.analyze([kosei.load(p) for p in WAVE], names=WAVE)
+            a3 = kosei.analyse([kosei.load(p) for p in WAVE], names=WAVE)
             b = a3.ratio_shape["body_segments"]
             session = self.analysis_and_session(WAVE, [], d)
             session["blend"] = {"style_gain": 1.0, "body": {
@@ -334,7 +335,7 @@ class SynthesisTest(unittest.TestCase):
 
     def test_ratio_one_gives_back_the_performer(self):
         require(WAVE[:2])
-        a = kosei.analyze([kosei.load(p) for p in WAVE[:2]])
+        a = kosei.analyse([kosei.load(p) for p in WAVE[:2]])
         m = kosei.synthesise(a, kosei.Ratios(stop_time=1.0, stop_pose=1.0, style=1.0))
         first = kosei.load(WAVE[0])
         self.assertEqual(m.frame_count, first.frame_count)
@@ -342,7 +343,7 @@ class SynthesisTest(unittest.TestCase):
 
     def test_bad_ratios_raise_not_crash(self):
         require(WAVE[:2])
-        a = kosei.analyze([kosei.load(p) for p in WAVE[:2]])
+        a = kosei.analyse([kosei.load(p) for p in WAVE[:2]])
         b = a.ratio_shape["body_segments"]
         bad = [
             (kosei.Ratios().set("style", b, 0.5),
@@ -476,7 +477,7 @@ class SmplTest(unittest.TestCase):
     def test_two_smpl_dancers_analyse_with_boundaries_in_the_holds(self):
         a = kosei.smpl_motion(*smpl_dance(), SMPL_FPS)
         b = kosei.smpl_motion(*smpl_dance(delay=0.15, amplitude=0.8), SMPL_FPS)
-        result = kosei.analyze([a, b])
+        result = kosei.analyse([a, b])
         self.assertEqual(result.warnings, [])
         # Each hold between two movements holds exactly one stop time of each dancer, 0.1 s of
         # slack either side, and no stop time falls in the middle of a movement.

@@ -59,12 +59,12 @@ run demo7.log demo -o "$o/demo7" --seed 7 --noise-mm 3
 demo1=("$o/demo1/performer-a.bvh" "$o/demo1/performer-b.bvh")
 demo7=("$o/demo7/performer-a.bvh" "$o/demo7/performer-b.bvh")
 
-run salsa.json analyze "${salsa[@]}"
-run salsa-all.json analyze "${salsa[@]}" --effector all --per-part
-run walks.json analyze "${walks[@]}"
-run waves.json analyze "${waves[@]}" --mirror 1 --segments 8
-run demo1.json analyze "${demo1[@]}"
-run demo7.json analyze "${demo7[@]}" --alpha 0.2
+run salsa.json analyse "${salsa[@]}"
+run salsa-all.json analyse "${salsa[@]}" --effector all --per-part
+run walks.json analyse "${walks[@]}"
+run waves.json analyse "${waves[@]}" --mirror 1 --segments 8
+run demo1.json analyse "${demo1[@]}"
+run demo7.json analyse "${demo7[@]}" --alpha 0.2
 
 run salsa-blend.summary blend "${salsa[@]}" -o "$o/salsa-blend.bvh"
 run salsa-blend-glb.summary blend "${salsa[@]}" --stop-time 0.3 --stop-pose 0.7 --style 1.2 \

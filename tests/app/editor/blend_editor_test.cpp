@@ -26,7 +26,7 @@ std::shared_ptr<const Analysis> demo_analysis(bool per_part = false) {
     options.per_part = true;
     options.effectors.assign(kLimbParts.begin(), kLimbParts.end());
   }
-  Result<Analysis> a = analyze(std::move(inputs), options);
+  Result<Analysis> a = analyse(std::move(inputs), options);
   EXPECT_TRUE(a.ok()) << (a ? "" : a.error().what());
   return std::make_shared<const Analysis>(std::move(a).value());
 }

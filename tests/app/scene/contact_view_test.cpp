@@ -37,7 +37,7 @@ const std::shared_ptr<const Analysis>& demo_analysis() {
   static const std::shared_ptr<const Analysis> a = [] {
     std::vector<NamedMotion> inputs;
     for (const DemoPerformer& p : testing::cached_demo_pair()) inputs.push_back({p.name, p.motion});
-    Result<Analysis> r = analyze(std::move(inputs));
+    Result<Analysis> r = analyse(std::move(inputs));
     EXPECT_TRUE(r.ok()) << (r ? "" : r.error().what());
     return std::make_shared<const Analysis>(std::move(r).value());
   }();

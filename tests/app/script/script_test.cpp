@@ -265,7 +265,7 @@ class ScriptRun : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     const auto& pair = testing::cached_demo_pair();
-    Result<Analysis> a = analyze({{pair[0].name, pair[0].motion}, {pair[1].name, pair[1].motion}});
+    Result<Analysis> a = analyse({{pair[0].name, pair[0].motion}, {pair[1].name, pair[1].motion}});
     ASSERT_TRUE(a.ok()) << a.error().what();
     analysis_ = std::make_shared<const Analysis>(std::move(a).value());
   }

@@ -24,7 +24,7 @@ BlendRatios per_part_ratios() {
 std::shared_ptr<const Analysis> demo_analysis() {
   static const std::shared_ptr<const Analysis> analysis = [] {
     const auto& pair = testing::cached_demo_pair();
-    auto r = analyze({{pair[0].name, pair[0].motion}, {pair[1].name, pair[1].motion}});
+    auto r = analyse({{pair[0].name, pair[0].motion}, {pair[1].name, pair[1].motion}});
     EXPECT_TRUE(r.ok()) << r.error().what();
     return std::make_shared<const Analysis>(std::move(r.value()));
   }();

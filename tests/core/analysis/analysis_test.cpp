@@ -73,37 +73,37 @@ double smooth_warp(double u) {
 TEST(Analysis, RefusesBadInputsWithClearMessages) {
   auto one = demo_inputs();
   one.pop_back();
-  auto r = analyze(one);
+  auto r = analyse(one);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().what(), "analysis needs at least two performances");
   AnalysisOptions o;
   o.mirrored = {2};
-  r = analyze(demo_inputs(), o);
+  r = analyse(demo_inputs(), o);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().what(),
             "cannot mirror performer 2: there are 2 performers (counting from 0)");
   o = {};
   o.dtw.alpha = 1.5;
-  EXPECT_FALSE(analyze(demo_inputs(), o).ok());
+  EXPECT_FALSE(analyse(demo_inputs(), o).ok());
   // alpha = 1 would make every match on the diagonal free (NOTES: alpha < 1).
   o.dtw.alpha = 1.0;
-  r = analyze(demo_inputs(), o);
+  r = analyse(demo_inputs(), o);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().what(), "alpha must lie in [0, 1): at 1 the diagonal would cost nothing");
   o.dtw.alpha = 0.99;
-  EXPECT_TRUE(analyze(demo_inputs(), o).ok());
+  EXPECT_TRUE(analyse(demo_inputs(), o).ok());
 }
 
 TEST(Analysis, AnEmFitStoppedBeforeConvergenceIsAWarning) {
   AnalysisOptions o;
   o.mixture.max_iterations = 3;
-  auto r = analyze(demo_inputs(), o);
+  auto r = analyse(demo_inputs(), o);
   ASSERT_TRUE(r.ok()) << r.error().what();
   EXPECT_FALSE(r->body.mixture.converged);
   ASSERT_FALSE(r->warnings.empty());
   EXPECT_NE(r->warnings.back().find("left_hand speed did not converge in"), std::string::npos)
       << r->warnings.back();
-  auto fine = analyze(demo_inputs());
+  auto fine = analyse(demo_inputs());
   ASSERT_TRUE(fine.ok());
   EXPECT_TRUE(fine->body.mixture.converged);
   EXPECT_TRUE(fine->warnings.empty());
@@ -112,7 +112,7 @@ TEST(Analysis, AnEmFitStoppedBeforeConvergenceIsAWarning) {
 TEST(Analysis, IdenticalInputsGiveTheDiagonalPath) {
   auto a = demo_inputs();
   a[1] = a[0];
-  auto r = analyze(a);
+  auto r = analyse(a);
   ASSERT_TRUE(r.ok()) << r.error().what();
   const auto& path = r->alignments[1].path;
   ASSERT_EQ(path.size(), static_cast<size_t>(a[0].motion.frame_count));
@@ -131,7 +131,7 @@ TEST(Analysis, RecoversAKnownTimeWarpOfRealCapture) {
   const Motion warped = time_warped(m, smooth_warp);
   AnalysisOptions o;
   o.effectors = {kLimbParts.begin(), kLimbParts.end()};
-  auto r = analyze({{"a", m}, {"warped", warped}}, o);
+  auto r = analyse({{"a", m}, {"warped", warped}}, o);
   ASSERT_TRUE(r.ok()) << r.error().what();
   // Frame j of the warped copy shows frame warp(j/(F-1)) * (F-1) of the original.
   double sq = 0.0;
@@ -147,7 +147,7 @@ TEST(Analysis, RecoversAKnownTimeWarpOfRealCapture) {
 
 TEST(Analysis, DemoBoundariesMatchTheGroundTruthStopTimes) {
   auto pair = generate_demo_pair();
-  auto r = analyze({{pair[0].name, pair[0].motion}, {pair[1].name, pair[1].motion}});
+  auto r = analyse({{pair[0].name, pair[0].motion}, {pair[1].name, pair[1].motion}});
   ASSERT_TRUE(r.ok()) << r.error().what();
   for (int k = 0; k < 2; ++k) {
     const Score s =
@@ -164,8 +164,8 @@ TEST(Analysis, EmBoundariesStayPutUnderNoiseWhileTheBaselineOverSegments) {
   quiet.noise_mm = 0.5;
   DemoOptions noisy;
   noisy.noise_mm = 6.0;
-  auto a = analyze(demo_inputs(quiet));
-  auto b = analyze(demo_inputs(noisy));
+  auto a = analyse(demo_inputs(quiet));
+  auto b = analyse(demo_inputs(noisy));
   ASSERT_TRUE(a.ok() && b.ok());
   const Score s =
       match_boundaries(b->performers[0].segment_frames, a->performers[0].segment_frames, 5);
@@ -179,7 +179,7 @@ TEST(Analysis, EmBoundariesStayPutUnderNoiseWhileTheBaselineOverSegments) {
 }
 
 TEST(Analysis, SegmentFramesAreValidForEveryPerformer) {
-  auto r = analyze(demo_inputs());
+  auto r = analyse(demo_inputs());
   ASSERT_TRUE(r.ok());
   for (const PerformerAnalysis& p : r->performers) {
     const auto& f = p.segment_frames;
@@ -198,7 +198,7 @@ TEST(Analysis, ThreePerformersShareOneSegmentationWithTheirOwnStopTimes) {
   auto third = generate_demo_pair(other);
   std::vector<NamedMotion> in = {
       {"a", pair[0].motion}, {"b", pair[1].motion}, {"c", third[1].motion}};
-  auto r = analyze(in);
+  auto r = analyse(in);
   ASSERT_TRUE(r.ok()) << r.error().what();
   ASSERT_EQ(r->performers.size(), 3u);
   EXPECT_EQ(r->timeline.performers, 3);
@@ -233,7 +233,7 @@ TEST(Analysis, SalsaPairWithTheFollowerMirroredReconstructsExactly) {
   KOSEI_REQUIRE_FILE(b);
   AnalysisOptions o;
   o.mirrored = {1};
-  auto r = analyze({{a, load_shared_bvh("cmu-salsa/60_10_scaled.bvh")},
+  auto r = analyse({{a, load_shared_bvh("cmu-salsa/60_10_scaled.bvh")},
                     {b, load_shared_bvh("cmu-salsa/61_10_scaled.bvh")}},
                    o);
   ASSERT_TRUE(r.ok()) << r.error().what();
@@ -251,7 +251,7 @@ TEST(Analysis, PerPartModeSegmentsEveryLimb) {
   AnalysisOptions o;
   o.per_part = true;
   auto pair = generate_demo_pair();
-  auto r = analyze({{"a", pair[0].motion}, {"b", pair[1].motion}}, o);
+  auto r = analyse({{"a", pair[0].motion}, {"b", pair[1].motion}}, o);
   ASSERT_TRUE(r.ok()) << r.error().what();
   ASSERT_EQ(r->limbs.size(), 4u);
   for (BodyPart part : kLimbParts) {
@@ -273,7 +273,7 @@ TEST(Analysis, ReconstructionIsExactOnEverySharedFilePair) {
     auto x = load_bvh(files[i]);
     auto y = load_bvh(files[i + 1]);
     ASSERT_TRUE(x.ok() && y.ok());
-    auto r = analyze({{files[i], *x}, {files[i + 1], *y}});
+    auto r = analyse({{files[i], *x}, {files[i + 1], *y}});
     ASSERT_TRUE(r.ok()) << files[i] << ": " << r.error().what();
     EXPECT_LE(r->max_reconstruction_error_rad, 1e-5) << files[i];
     for (const PerformerAnalysis& p : r->performers)
@@ -307,8 +307,8 @@ TEST(Analysis, ThreadsGiveBitForBitTheSerialResult) {
   serial.threads = 1;
   AnalysisOptions threaded = serial;
   threaded.threads = 3;  // three workers even on a one-core machine
-  auto s = analyze(in, serial);
-  auto t = analyze(in, threaded);
+  auto s = analyse(in, serial);
+  auto t = analyse(in, threaded);
   ASSERT_TRUE(s.ok() && t.ok());
   ASSERT_EQ(s->performers.size(), t->performers.size());
   for (size_t k = 0; k < s->performers.size(); ++k) {
@@ -342,7 +342,7 @@ TEST(Analysis, ThreadedErrorsNameTheFirstFailingPerformer) {
   for (int threads : {1, 3}) {
     AnalysisOptions o;
     o.threads = threads;
-    auto r = analyze(in, o);
+    auto r = analyse(in, o);
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().file, "b.bvh") << threads;
   }
@@ -351,23 +351,23 @@ TEST(Analysis, ThreadedErrorsNameTheFirstFailingPerformer) {
 TEST(Analysis, ANarrowDtwBandIsReportedAsAWarning) {
   AnalysisOptions o;
   o.dtw.band = 2;  // the demo pair's timing differs by far more than two frames
-  auto narrow = analyze(demo_inputs(), o);
+  auto narrow = analyse(demo_inputs(), o);
   ASSERT_TRUE(narrow.ok()) << narrow.error().what();
   EXPECT_TRUE(narrow->alignments[1].touched_band_edge);
   ASSERT_EQ(narrow->warnings.size(), 1u);
   EXPECT_NE(narrow->warnings[0].find("band"), std::string::npos);
   EXPECT_EQ(narrow->warnings[0].rfind(narrow->performers[1].name, 0), 0u);
-  auto automatic = analyze(demo_inputs());
+  auto automatic = analyse(demo_inputs());
   ASSERT_TRUE(automatic.ok());
   EXPECT_FALSE(automatic->alignments[1].touched_band_edge);
   EXPECT_TRUE(automatic->warnings.empty());
 }
 
 TEST(Analysis, ReconstructionErrorIsTheRecomposedMotionsExactly) {
-  // analyze() measures the error frame by frame without recompose()'s copy; it must be the same.
+  // analyse() measures the error frame by frame without recompose()'s copy; it must be the same.
   AnalysisOptions o;
   o.per_part = true;
-  auto r = analyze(demo_inputs(), o);
+  auto r = analyse(demo_inputs(), o);
   ASSERT_TRUE(r.ok()) << r.error().what();
   for (const PerformerAnalysis& p : r->performers) {
     const Motion back = recompose(p.motion, p.decomposition);

@@ -244,7 +244,7 @@ std::vector<NamedMotion> demo_with_one_glitch(int frame) {
 }
 
 TEST(GlitchRepair, TheAnalysisReportsRepairedFramesInItsJsonAndWarnings) {
-  auto r = analyze(demo_with_one_glitch(600));
+  auto r = analyse(demo_with_one_glitch(600));
   ASSERT_TRUE(r.ok()) << r.error().what();
   EXPECT_EQ(r->performers[0].velocities.repaired_frames, 0);
   EXPECT_EQ(r->performers[1].velocities.repaired, (std::vector<FrameInterval>{{599, 601}}));
@@ -266,7 +266,7 @@ TEST(GlitchRepair, TheSalsaAnalysisWarnsOfTheLeadsGlitches) {
   KOSEI_REQUIRE_FILE(b);
   AnalysisOptions o;
   o.mirrored = {1};
-  auto r = analyze({{a, load_shared_bvh("cmu-salsa/60_10_scaled.bvh")},
+  auto r = analyse({{a, load_shared_bvh("cmu-salsa/60_10_scaled.bvh")},
                     {b, load_shared_bvh("cmu-salsa/61_10_scaled.bvh")}},
                    o);
   ASSERT_TRUE(r.ok()) << r.error().what();

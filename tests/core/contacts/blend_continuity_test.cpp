@@ -50,7 +50,7 @@ const Case& analysed(const std::string& name) {
       in.push_back({f, load_bvh(testing::shared_data(f)).value()});
     if (name == "salsa") o.mirrored = {1};  // the follower mirrors the leader
   }
-  Case c{analyze(std::move(in), o).value(), {}, 0.0};
+  Case c{analyse(std::move(in), o).value(), {}, 0.0};
   c.contacts = performer_contacts(c.analysis).value();
   const PerformerAnalysis& ref = c.analysis.performers[static_cast<size_t>(c.analysis.reference)];
   c.height = motion_height(ref.motion, ref.map);

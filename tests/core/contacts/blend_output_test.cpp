@@ -16,7 +16,7 @@ const Analysis& demo_analysis() {
     const auto& pair = testing::cached_demo_pair();
     std::vector<NamedMotion> in;
     for (const DemoPerformer& p : pair) in.push_back({p.name, p.motion});
-    return analyze(std::move(in), {}).value();
+    return analyse(std::move(in), {}).value();
   }();
   return a;
 }

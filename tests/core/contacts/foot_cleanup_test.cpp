@@ -40,7 +40,7 @@ const Case& analysed(const std::string& name) {
     for (const std::string& f : files) in.push_back({f, load_bvh(testing::shared_data(f)).value()});
     if (name == "salsa") o.mirrored = {1};
   }
-  Case c{analyze(std::move(in), o).value(), {}};
+  Case c{analyse(std::move(in), o).value(), {}};
   c.contacts = performer_contacts(c.analysis).value();
   return cases.emplace(name, std::move(c)).first->second;
 }

@@ -22,7 +22,7 @@ using testing::XmlElement;
 const Analysis& demo_analysis() {
   static const Analysis analysis = [] {
     const auto& pair = testing::cached_demo_pair();
-    auto a = analyze({{pair[0].name, pair[0].motion}, {pair[1].name, pair[1].motion}});
+    auto a = analyse({{pair[0].name, pair[0].motion}, {pair[1].name, pair[1].motion}});
     EXPECT_TRUE(a.ok()) << a.error().what();
     return a.ok() ? std::move(a.value()) : Analysis{};
   }();

@@ -168,7 +168,7 @@ bool finite(const Motion& m) {
 // ratios 0, 0.5 and 1.
 void analyse_and_blend(const NamedMotion& a, const NamedMotion& b) {
   SCOPED_TRACE(a.name + " against " + b.name);
-  auto analysis = analyze({a, b});
+  auto analysis = analyse({a, b});
   ASSERT_TRUE(analysis.ok()) << analysis.error().what();
   const bool warned =
       std::any_of(analysis->warnings.begin(), analysis->warnings.end(),
@@ -220,7 +220,7 @@ TEST(RetargetAnalysis, SalsaAndBandaiWalkAnalyseAndBlendInBothOrders) {
 
 TEST(RetargetAnalysis, SameSkeletonsAreNotRetargeted) {
   const auto& pair = testing::cached_demo_pair();
-  auto a = analyze({{"a", pair[0].motion}, {"b", pair[1].motion}});
+  auto a = analyse({{"a", pair[0].motion}, {"b", pair[1].motion}});
   ASSERT_TRUE(a.ok()) << a.error().what();
   for (const std::string& w : a->warnings) EXPECT_EQ(w.find("retargeted"), std::string::npos) << w;
 }

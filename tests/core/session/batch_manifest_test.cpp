@@ -9,6 +9,14 @@
 namespace kosei {
 namespace {
 
+TEST(BatchManifest, AcceptsTheAmericanSpellingOfAnalyse) {
+  auto tasks = parse_manifest("{\"id\": \"x\", \"command\": \"analyze\", \"inputs\": [\"a.bvh\", "
+                              "\"b.bvh\"]}",
+                              "m.jsonl");
+  ASSERT_TRUE(tasks.ok()) << tasks.error().what();
+  EXPECT_EQ((*tasks)[0].command, "analyse");
+}
+
 TEST(BatchManifest, ReadsTasksSkippingBlankLines) {
   const std::string text =
       "{\"id\": \"a--b\", \"inputs\": [\"a.bvh\", \"/data/b.bvh\"]}\n"
@@ -23,7 +31,7 @@ TEST(BatchManifest, ReadsTasksSkippingBlankLines) {
   EXPECT_EQ(a.index, 0);
   EXPECT_EQ(a.line, 1);
   EXPECT_EQ(a.id, "a--b");
-  EXPECT_EQ(a.command, "analyze");
+  EXPECT_EQ(a.command, "analyse");
   // Relative inputs are relative to the manifest's folder, absolute ones as written.
   EXPECT_EQ(a.inputs, (std::vector<std::string>{"runs/a.bvh", "/data/b.bvh"}));
   EXPECT_TRUE(a.args.empty());
@@ -83,7 +91,7 @@ TEST(BatchManifest, BadLinesAreRefusedWithTheirLine) {
       {"{\"id\": \".hidden\", \"inputs\": []}", "m.jsonl:2: bad id"},
       {"{\"id\": \"ok\", \"inputs\": []}", "m.jsonl:2: id \"ok\" is used by an earlier task"},
       {"{\"id\": \"x\", \"command\": \"render\", \"inputs\": []}",
-       "m.jsonl:2: \"command\" must be \"analyze\" or \"blend\""},
+       "m.jsonl:2: \"command\" must be \"analyse\" or \"blend\""},
       {"{\"id\": \"x\", \"inputs\": [], \"output\": \"a.bvh\"}",
        "m.jsonl:2: \"output\" is for blend tasks"},
       {"{\"id\": \"x\", \"command\": \"blend\", \"inputs\": [], \"output\": \"../a.bvh\"}",

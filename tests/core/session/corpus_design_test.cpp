@@ -28,7 +28,7 @@ void expect_sound(const std::vector<BatchTask>& tasks) {
     EXPECT_TRUE(ids.insert(tasks[i].id).second) << tasks[i].id;
     ASSERT_EQ(tasks[i].inputs.size(), 2u);
     EXPECT_NE(tasks[i].inputs[0], tasks[i].inputs[1]);
-    EXPECT_EQ(tasks[i].command, "analyze");
+    EXPECT_EQ(tasks[i].command, "analyse");
   }
 }
 

@@ -172,7 +172,7 @@ Motion analyse_and_blend(const std::vector<std::string>& files, const AnalysisOp
     EXPECT_TRUE(m.ok()) << m.error().what();
     inputs.push_back({f, m.ok() ? std::move(m.value()) : Motion{}});
   }
-  auto a = analyze(std::move(inputs), o);
+  auto a = analyse(std::move(inputs), o);
   EXPECT_TRUE(a.ok()) << a.error().what();
   if (!a.ok()) return {};
   auto shape = ratio_shape(*a);
@@ -190,7 +190,7 @@ void expect_same_blend_from_session(const std::vector<std::string>& files, Analy
   if (!skeleton_path.empty()) o.reference_skeleton = load_motion(skeleton_path)->skeleton;
   std::vector<NamedMotion> inputs;
   for (const std::string& f : files) inputs.push_back({f, load_motion(f).value()});
-  auto a = analyze(std::move(inputs), o);
+  auto a = analyse(std::move(inputs), o);
   ASSERT_TRUE(a.ok()) << a.error().what();
   auto shape = ratio_shape(*a);
   ASSERT_TRUE(shape.ok());

@@ -88,7 +88,7 @@ TEST(SegmentationStability, ConfidentBoundariesAreTheStableOnes) {
   std::vector<std::vector<StopTimes>> runs(takes.size());
   for (size_t a = 0; a < takes.size(); ++a)
     for (size_t b = a + 1; b < takes.size(); ++b) {
-      auto r = analyze({takes[a], takes[b]});
+      auto r = analyse({takes[a], takes[b]});
       ASSERT_TRUE(r.ok());
       runs[a].push_back(performer_stop_times(*r, 0, BoundaryMethod::Mixture));
       runs[b].push_back(performer_stop_times(*r, 1, BoundaryMethod::Mixture));
@@ -208,7 +208,7 @@ TEST(SegmentationStability, DemoBoundariesKeepTheGroundTruthForSeveralSeeds) {
     DemoOptions o;
     o.seed = seed;
     const auto demo = generate_demo_pair(o);
-    auto r = analyze({{"a", demo[0].motion}, {"b", demo[1].motion}});
+    auto r = analyse({{"a", demo[0].motion}, {"b", demo[1].motion}});
     ASSERT_TRUE(r.ok());
     for (int k = 0; k < 2; ++k) {
       std::vector<double> got, want;

@@ -15,7 +15,7 @@ std::vector<NamedMotion> demo_pair() {
 }
 
 TEST(SegmentationStudy, StopTimesAreInteriorSecondsOfThePerformer) {
-  auto a = analyze(demo_pair());
+  auto a = analyse(demo_pair());
   ASSERT_TRUE(a.ok()) << a.error().what();
   for (int k = 0; k < 2; ++k) {
     const StopTimes s = performer_stop_times(*a, k, BoundaryMethod::Mixture);

@@ -122,10 +122,10 @@ void expect_sound(const Analysis& a, const std::string& what) {
 }
 
 Result<Analysis> analyse(const Motion& a, const Motion& b, const AnalysisOptions& o = {}) {
-  return analyze({{"a", a}, {"b", b}}, o);
+  return analyse({{"a", a}, {"b", b}}, o);
 }
 
-// analyze() succeeds and the result is sound.
+// analyse() succeeds and the result is sound.
 void expect_analysis_sound(const Motion& a, const Motion& b, const std::string& what,
                            const AnalysisOptions& o = {}) {
   auto r = analyse(a, b, o);

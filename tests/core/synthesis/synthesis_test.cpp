@@ -31,7 +31,7 @@ std::optional<Analysis> analyse_salsa(bool per_part) {
   AnalysisOptions o;
   o.mirrored = {1};  // the follower mirrors the leader
   o.per_part = per_part;
-  auto r = analyze({{kSalsaA, *a}, {kSalsaB, *b}}, o);
+  auto r = analyse({{kSalsaA, *a}, {kSalsaB, *b}}, o);
   EXPECT_TRUE(r.ok()) << r.error().what();
   if (!r.ok()) return std::nullopt;
   return std::move(r.value());
@@ -51,7 +51,7 @@ Analysis analyse_demo(bool per_part) {
   auto pair = generate_demo_pair();
   AnalysisOptions o;
   o.per_part = per_part;
-  auto r = analyze({{pair[0].name, pair[0].motion}, {pair[1].name, pair[1].motion}}, o);
+  auto r = analyse({{pair[0].name, pair[0].motion}, {pair[1].name, pair[1].motion}}, o);
   EXPECT_TRUE(r.ok()) << r.error().what();
   return std::move(r.value());
 }
@@ -707,7 +707,7 @@ TEST(Synthesis, ThreePerformersAreExactAtEveryEndAndBlendInBetween) {
   DemoOptions other;
   other.seed = 99;
   auto third = generate_demo_pair(other);
-  auto r = analyze({{"a", pair[0].motion}, {"b", pair[1].motion}, {"c", third[1].motion}});
+  auto r = analyse({{"a", pair[0].motion}, {"b", pair[1].motion}, {"c", third[1].motion}});
   ASSERT_TRUE(r.ok()) << r.error().what();
   expect_exact_ends(*r, "three performers");
   const RatioShape shape = shape_of(*r);

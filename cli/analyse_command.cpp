@@ -1,4 +1,4 @@
-#include "cli/analyze_command.h"
+#include "cli/analyse_command.h"
 
 #include <sys/resource.h>
 
@@ -11,8 +11,8 @@
 
 namespace kosei::cli {
 
-const std::string kAnalyzeUsage =
-    std::string("usage: kosei-cli analyze A B [C ...] [options] [--timings] [-o analysis.json]\n") +
+const std::string kAnalyseUsage =
+    std::string("usage: kosei-cli analyse A B [C ...] [options] [--timings] [-o analysis.json]\n") +
     kAnalysisUsage;
 
 namespace {
@@ -26,43 +26,43 @@ double peak_rss_mb() {
 
 }  // namespace
 
-ArgSpec analyze_arg_spec() {
+ArgSpec analyse_arg_spec() {
   ArgSpec spec{{"-o"}, {"--timings"}};
   add_analysis_args(spec);
   return spec;
 }
 
-std::optional<AnalyzeRequest> analyze_request(const Args& args, std::string& error) {
+std::optional<AnalyseRequest> analyse_request(const Args& args, std::string& error) {
   if (args.positional.size() < 2) {
-    error = "analyze needs at least two files";
+    error = "analyse needs at least two files";
     return std::nullopt;
   }
   auto options = analysis_options(args, static_cast<int>(args.positional.size()), error);
   if (!options) return std::nullopt;
-  return AnalyzeRequest{args.positional, std::move(*options), args.flags.count("--timings") > 0,
+  return AnalyseRequest{args.positional, std::move(*options), args.flags.count("--timings") > 0,
                         args.value("-o").value_or("")};
 }
 
-Result<AnalyzeOutcome> run_analyze_request(const AnalyzeRequest& request) {
+Result<AnalyseOutcome> run_analyse_request(const AnalyseRequest& request) {
   auto analysis = analyse_files(request.files, request.options);
   if (!analysis) return analysis.error();
   auto json = analysis_json(*analysis, {request.timings});
   if (request.timings) json["peak_rss_mb"] = peak_rss_mb();
   std::string text = json.dump(1) + "\n";
-  return AnalyzeOutcome{std::move(analysis.value()), std::move(text)};
+  return AnalyseOutcome{std::move(analysis.value()), std::move(text)};
 }
 
-int run_analyze(const std::vector<std::string>& raw) {
+int run_analyse(const std::vector<std::string>& raw) {
   std::string error;
-  auto args = parse_args(raw, analyze_arg_spec(), error);
-  if (!args) return usage_error(error, kAnalyzeUsage);
-  auto request = analyze_request(*args, error);
-  if (!request) return usage_error(error, kAnalyzeUsage);
+  auto args = parse_args(raw, analyse_arg_spec(), error);
+  if (!args) return usage_error(error, kAnalyseUsage);
+  auto request = analyse_request(*args, error);
+  if (!request) return usage_error(error, kAnalyseUsage);
   const std::string& out = request->output;
   if (!out.empty())
     for (const std::string& in : request->files)
       if (same_file(in, out)) return fail(out + ": refusing to overwrite an input file");
-  auto outcome = run_analyze_request(*request);
+  auto outcome = run_analyse_request(*request);
   if (!outcome) return fail(outcome.error().what());
   if (out.empty()) {
     std::cout << outcome->text;

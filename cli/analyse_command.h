@@ -1,6 +1,6 @@
-// kosei-cli analyze as two functions, the command line read into a request and the request run
+// kosei-cli analyse as two functions, the command line read into a request and the request run
 // into the analysis and the JSON text the command writes, so that `kosei-cli batch` runs exactly
-// what `analyze` runs.
+// what `analyse` runs.
 #pragma once
 
 #include <optional>
@@ -13,30 +13,30 @@
 
 namespace kosei::cli {
 
-// analyze's usage text.
-extern const std::string kAnalyzeUsage;
+// analyse's usage text.
+extern const std::string kAnalyseUsage;
 
-// The options analyze understands: -o, --timings and the analysis options.
-ArgSpec analyze_arg_spec();
+// The options analyse understands: -o, --timings and the analysis options.
+ArgSpec analyse_arg_spec();
 
-struct AnalyzeRequest {
+struct AnalyseRequest {
   std::vector<std::string> files;  // at least two
   AnalysisOptions options;
   bool timings = false;  // --timings: timings_ms and peak_rss_mb in the JSON
   std::string output;    // -o; empty: stdout
 };
 
-// Reads analyze's parsed command line. Usage errors (fewer than two files, a bad option value)
+// Reads analyse's parsed command line. Usage errors (fewer than two files, a bad option value)
 // return nullopt and set `error`.
-std::optional<AnalyzeRequest> analyze_request(const Args& args, std::string& error);
+std::optional<AnalyseRequest> analyse_request(const Args& args, std::string& error);
 
-struct AnalyzeOutcome {
+struct AnalyseOutcome {
   Analysis analysis;
-  std::string text;  // the JSON analyze writes, with its final line break
+  std::string text;  // the JSON analyse writes, with its final line break
 };
 
 // Loads and analyses the request's files (analyse_files()) and renders the JSON; writes nothing.
 // Errors: the files' or the analysis's.
-Result<AnalyzeOutcome> run_analyze_request(const AnalyzeRequest& request);
+Result<AnalyseOutcome> run_analyse_request(const AnalyseRequest& request);
 
 }  // namespace kosei::cli

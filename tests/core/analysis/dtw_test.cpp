@@ -13,7 +13,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// The paper's local cost, written out independently of core/analysis/dtw.cpp.
+// The paper's local cost, written out independently of core/analysis/dtw_cost_matrix.cpp.
 double reference_local(const std::vector<double>& a, const std::vector<double>& b, int dims, int i,
                        int j, double alpha, double beta) {
   const int n = static_cast<int>(a.size()) / dims;

@@ -2,8 +2,9 @@
 # private to this layer.
 kosei_core_layer(formats
   SOURCES
-    bvh_motion.cpp bvh_reader.cpp bvh_writer.cpp gltf_export.cpp gltf_import.cpp motion_io.cpp
+    bvh_motion.cpp bvh_reader.cpp bvh_writer.cpp gltf_export.cpp gltf_import.cpp
+    gltf_joint_set.cpp gltf_reader.cpp gltf_sampling.cpp motion_io.cpp
   HEADERS
-    bvh.h gltf_export.h gltf_import.h motion_io.h
+    bvh.h gltf_export.h gltf_import.h gltf_reader.h motion_io.h
   PUBLIC kosei_core_model
   PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)

@@ -18,6 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 using testing::CliRun;
+using testing::max_displacement;
 using testing::quoted;
 
 const std::string kNormal = testing::shared_data("bandai-styles/dataset-2_walk_normal_001.bvh");
@@ -25,16 +26,6 @@ const std::string kFeminine = testing::shared_data("bandai-styles/dataset-2_walk
 
 std::string walks() {
   return quoted(kNormal) + " " + quoted(kFeminine);
-}
-
-// The largest distance between the world positions of the same joint on the frames both have.
-double max_displacement(const Motion& a, const Motion& b) {
-  double d = 0.0;
-  for (int f = 0; f < std::min(a.frame_count, b.frame_count); ++f) {
-    const std::vector<Vec3> pa = world_positions(a, f), pb = world_positions(b, f);
-    for (size_t j = 0; j < pa.size(); ++j) d = std::max(d, (pa[j] - pb[j]).norm());
-  }
-  return d;
 }
 
 // True when the two motions have the same frames, bit for bit.

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -63,6 +65,45 @@ double vertical_extent(const Motion& m) {
     h = std::max(h, hi - lo);
   }
   return h;
+}
+
+Result<Analysis> analyze_salsa_pair() {
+  AnalysisOptions o;
+  o.mirrored = {1};
+  return analyze(
+      {{shared_data("cmu-salsa/60_10_scaled.bvh"), load_shared_bvh("cmu-salsa/60_10_scaled.bvh")},
+       {shared_data("cmu-salsa/61_10_scaled.bvh"), load_shared_bvh("cmu-salsa/61_10_scaled.bvh")}},
+      o);
+}
+
+double max_displacement(const Motion& a, const Motion& b) {
+  double d = 0.0;
+  for (int f = 0; f < std::min(a.frame_count, b.frame_count); ++f) {
+    const std::vector<Vec3> pa = world_positions(a, f), pb = world_positions(b, f);
+    for (size_t j = 0; j < pa.size(); ++j) d = std::max(d, (pa[j] - pb[j]).norm());
+  }
+  return d;
+}
+
+std::string base64(const std::string& bytes) {
+  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    std::uint32_t v = 0;
+    const size_t n = std::min<size_t>(3, bytes.size() - i);
+    for (size_t k = 0; k < 3; ++k)
+      v = (v << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    for (size_t k = 0; k < 4; ++k) out += k <= n ? alphabet[(v >> (18 - 6 * k)) & 63u] : '=';
+  }
+  return out;
+}
+
+std::vector<double> bump_curve(const std::vector<Bump>& bumps, int length) {
+  std::vector<double> x(length, 0.0);
+  for (const Bump& b : bumps)
+    for (int t = 0; t < length; ++t)
+      x[t] += b.amplitude * std::exp(-0.5 * std::pow((t - b.centre) / b.sigma, 2));
+  return x;
 }
 
 CliRun run_cli(const std::string& args) {

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis/analysis.h"
+#include "core/base/result.h"
 #include "core/demo/demo.h"
 #include "core/model/motion.h"
 
@@ -53,6 +55,24 @@ const std::array<DemoPerformer, 2>& cached_demo_pair();
 
 // The largest vertical extent of the joints over all frames (a simple height for tolerances).
 double vertical_extent(const Motion& motion);
+
+// The salsa pair (cmu-salsa/60_10_scaled.bvh, the lead, and 61_10_scaled.bvh, the follow) analysed
+// with the follower mirrored, each performer named by its shared_data() path.
+Result<Analysis> analyze_salsa_pair();
+
+// The largest distance between the world positions of the same joint on the frames both motions
+// have.
+double max_displacement(const Motion& a, const Motion& b);
+
+// `bytes` in base64 (with '=' padding), for the data URIs of hand-made glTF documents.
+std::string base64(const std::string& bytes);
+
+// One Gaussian bump of a test curve: amplitude * exp(-(t - centre)^2 / (2 sigma^2)).
+struct Bump {
+  double centre, sigma, amplitude;
+};
+// The sum of `bumps` sampled at t = 0 .. length - 1.
+std::vector<double> bump_curve(const std::vector<Bump>& bumps, int length);
 
 // The result of running kosei-cli.
 struct CliRun {

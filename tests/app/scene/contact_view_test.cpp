@@ -33,6 +33,8 @@
 namespace kosei {
 namespace {
 
+using testing::max_displacement;
+
 const std::shared_ptr<const Analysis>& demo_analysis() {
   static const std::shared_ptr<const Analysis> a = [] {
     std::vector<NamedMotion> inputs;
@@ -166,16 +168,6 @@ TEST(ContactEditor, IncrementalCleaningEqualsTheFullCleanUp) {
   EXPECT_TRUE(differing_frames(editor.motion(), fully_cleaned(editor)).empty());
   // Single-slider edits of stop times and styles re-clean only part of the blend.
   EXPECT_GT(partial, 0);
-}
-
-// The largest distance between the world positions of the same joint on the frames both have.
-double max_displacement(const Motion& a, const Motion& b) {
-  double d = 0.0;
-  for (int f = 0; f < std::min(a.frame_count, b.frame_count); ++f) {
-    const std::vector<Vec3> pa = world_positions(a, f), pb = world_positions(b, f);
-    for (size_t j = 0; j < pa.size(); ++j) d = std::max(d, (pa[j] - pb[j]).norm());
-  }
-  return d;
 }
 
 // The editor follows kosei-cli blend near a performer: the clean-up fades out there

@@ -231,11 +231,7 @@ TEST(Analysis, SalsaPairWithTheFollowerMirroredReconstructsExactly) {
   const std::string b = testing::shared_data("cmu-salsa/61_10_scaled.bvh");
   KOSEI_REQUIRE_FILE(a);
   KOSEI_REQUIRE_FILE(b);
-  AnalysisOptions o;
-  o.mirrored = {1};
-  auto r = analyze({{a, load_shared_bvh("cmu-salsa/60_10_scaled.bvh")},
-                    {b, load_shared_bvh("cmu-salsa/61_10_scaled.bvh")}},
-                   o);
+  auto r = testing::analyze_salsa_pair();
   ASSERT_TRUE(r.ok()) << r.error().what();
   EXPECT_TRUE(r->performers[1].mirrored);
   // About a dozen movements in 10 s, far fewer than the speed minima.

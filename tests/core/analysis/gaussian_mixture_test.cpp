@@ -8,25 +8,18 @@
 #include <random>
 #include <vector>
 
+#include "tests/support/test_data.h"
+
 namespace kosei {
 namespace {
 
-struct Bump {
-  double centre, sigma, amplitude;
-};
+using testing::Bump;
+using testing::bump_curve;
 
 // Six bumps on 700 samples; 200/255 and 560/605 overlap (a shallow dip between them).
 const std::vector<Bump> kBumps = {{90, 15, 1.0},  {200, 20, 0.7}, {255, 14, 0.9},
                                   {420, 25, 0.5}, {560, 12, 1.2}, {605, 10, 0.6}};
 constexpr int kLength = 700;
-
-std::vector<double> bump_curve(const std::vector<Bump>& bumps, int length) {
-  std::vector<double> x(length, 0.0);
-  for (const Bump& b : bumps)
-    for (int t = 0; t < length; ++t)
-      x[t] += b.amplitude * std::exp(-0.5 * std::pow((t - b.centre) / b.sigma, 2));
-  return x;
-}
 
 // White noise of standard deviation `sd`, clamped so that the curve stays >= 0 (as speeds do).
 std::vector<double> with_noise(std::vector<double> x, double sd, unsigned seed) {

@@ -263,11 +263,7 @@ TEST(GlitchRepair, TheSalsaAnalysisWarnsOfTheLeadsGlitches) {
   const std::string b = testing::shared_data("cmu-salsa/61_10_scaled.bvh");
   KOSEI_REQUIRE_FILE(a);
   KOSEI_REQUIRE_FILE(b);
-  AnalysisOptions o;
-  o.mirrored = {1};
-  auto r = analyze({{a, load_shared_bvh("cmu-salsa/60_10_scaled.bvh")},
-                    {b, load_shared_bvh("cmu-salsa/61_10_scaled.bvh")}},
-                   o);
+  auto r = testing::analyze_salsa_pair();
   ASSERT_TRUE(r.ok()) << r.error().what();
   const std::vector<std::string> expected = {
       a + ": repaired 38 capture-glitch frames (frames 0-4, 304-320, 351-366)",

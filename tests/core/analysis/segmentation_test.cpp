@@ -15,6 +15,9 @@
 namespace kosei {
 namespace {
 
+using testing::Bump;
+using testing::bump_curve;
+
 GaussianComponent component(double centre, double sigma, double amplitude) {
   return {centre, sigma, 0.0, amplitude};
 }
@@ -51,18 +54,6 @@ void expect_well_formed(const SegmentBoundaries& s, int length) {
     EXPECT_LT(s.position[b - 1], s.position[b]);
     EXPECT_LT(s.index[b - 1], s.index[b]);
   }
-}
-
-struct Bump {
-  double centre, sigma, amplitude;
-};
-
-std::vector<double> bump_curve(const std::vector<Bump>& bumps, int length) {
-  std::vector<double> x(length, 0.0);
-  for (const Bump& b : bumps)
-    for (int t = 0; t < length; ++t)
-      x[t] += b.amplitude * std::exp(-0.5 * std::pow((t - b.centre) / b.sigma, 2));
-  return x;
 }
 
 GaussianMixture fit(const std::vector<double>& x) {

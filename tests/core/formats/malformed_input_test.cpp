@@ -22,6 +22,7 @@
 namespace kosei {
 namespace {
 
+using testing::base64;
 using testing::join_lines;
 using testing::small_bvh_lines;
 using testing::small_bvh_with_line;
@@ -160,19 +161,6 @@ TEST(MalformedBvh, AHugeDeclaredFrameCountFailsInBoundedMemory) {
 }
 
 // ---- glTF -------------------------------------------------------------------------------------
-
-std::string base64(const std::string& bytes) {
-  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (size_t i = 0; i < bytes.size(); i += 3) {
-    std::uint32_t v = 0;
-    const size_t n = std::min<size_t>(3, bytes.size() - i);
-    for (size_t k = 0; k < 3; ++k)
-      v = (v << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
-    for (size_t k = 0; k < 4; ++k) out += k <= n ? alphabet[(v >> (18 - 6 * k)) & 63u] : '=';
-  }
-  return out;
-}
 
 // A valid glTF document: one node rotated by a two-key animation. Accessor 0 holds the key
 // times (2 floats), accessor 1 the rotations (2 VEC4 floats), both in one embedded buffer.

@@ -19,6 +19,8 @@
 namespace kosei {
 namespace {
 
+using testing::max_displacement;
+
 constexpr const char* kSalsaA = "cmu-salsa/60_10_scaled.bvh";
 constexpr const char* kSalsaB = "cmu-salsa/61_10_scaled.bvh";
 
@@ -442,17 +444,6 @@ TEST(Synthesis, MovesMonotonicallyFromBToA) {
     }
     EXPECT_LT(last_to_a, 1e-12);
   }
-}
-
-// The largest distance between the world positions of the same joint on the frames both motions
-// have.
-double max_displacement(const Motion& a, const Motion& b) {
-  double d = 0.0;
-  for (int f = 0; f < std::min(a.frame_count, b.frame_count); ++f) {
-    const std::vector<Vec3> pa = world_positions(a, f), pb = world_positions(b, f);
-    for (size_t j = 0; j < pa.size(); ++j) d = std::max(d, (pa[j] - pb[j]).norm());
-  }
-  return d;
 }
 
 // The body's last stop time moves the end continuously: the output gains or loses its final

@@ -10,9 +10,10 @@ import glob
 import json
 import os
 import subprocess
-import sys
 import tempfile
 import unittest
+
+import support
 
 DATA = os.environ.get("KOSEI_SHARED_DATA_DIR", "../shared/data")
 CLI = os.environ.get("KOSEI_CLI", "build/cli/kosei-cli")
@@ -23,11 +24,7 @@ WAVES = [os.path.join(BANDAI, "wave-both-hands", "dataset-2_wave-both-hands_norm
 
 
 def skip_or_fail(reason):
-    """Missing prerequisites: a failure on CI, a skip (exit 77) elsewhere."""
-    if os.environ.get("CI") == "true":
-        sys.exit("python_dask: " + reason)
-    print("python_dask skipped: " + reason)
-    sys.exit(77)
+    support.skip_or_fail("python_dask", reason)
 
 
 try:

@@ -13,6 +13,8 @@ import unittest
 
 import numpy as np
 
+import support
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 EXAMPLE = os.path.join(HERE, "..", "..", "examples", "analyse_folder.py")
 DATA = os.environ.get("KOSEI_SHARED_DATA_DIR", "../shared/data")
@@ -22,10 +24,7 @@ PNGS = ("figure7.png", "figure8.png", "corpus.png")
 
 
 def skip_or_fail(reason):
-    if os.environ.get("CI") == "true":
-        sys.exit("example_analyse_folder: " + reason)
-    print("example_analyse_folder skipped: " + reason)
-    sys.exit(77)
+    support.skip_or_fail("example_analyse_folder", reason)
 
 
 try:

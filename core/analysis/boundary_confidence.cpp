@@ -5,6 +5,7 @@
 
 #include "core/analysis/time_warp.h"
 #include "core/base/demo_random.h"
+#include "core/base/unit_rms.h"
 
 namespace kosei {
 namespace {
@@ -66,11 +67,7 @@ std::vector<double> smooth_noise(DemoRandom& rng, int length, double correlation
   g = smooth_gaussian(g, correlation / h);
   std::vector<double> n(static_cast<size_t>(std::max(0, length)));
   for (int t = 0; t < length; ++t) n[t] = sample_at(g, t / h);
-  double sum = 0.0;
-  for (double v : n) sum += v * v;
-  const double rms = std::sqrt(sum / std::max(1, length));
-  if (rms > 0.0)
-    for (double& v : n) v /= rms;
+  scale_to_unit_rms(n);
   return n;
 }
 

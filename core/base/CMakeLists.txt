@@ -6,5 +6,5 @@ kosei_core_layer(base
     csv.cpp euler.cpp file_io.cpp huge_pages.cpp length_unit.cpp two_bone_ik.cpp
   HEADERS
     csv.h demo_random.h euler.h file_io.h huge_pages.h json_error.h length_unit.h math.h min_jerk.h
-    parallel.h result.h two_bone_ik.h
+    parallel.h result.h two_bone_ik.h unit_rms.h
   PUBLIC Eigen3::Eigen)

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/base/demo_random.h"
+#include "core/base/unit_rms.h"
 
 namespace kosei {
 namespace {
@@ -21,11 +22,7 @@ std::vector<double> noise_channel(DemoRandom& rng, int frames) {
     y2 += kSmoothing * (y1 - y2);
     if (f >= 0) out[f] = y2;
   }
-  double sum_sq = 0.0;
-  for (double v : out) sum_sq += v * v;
-  const double rms = std::sqrt(sum_sq / std::max(1, frames));
-  if (rms > 0.0)
-    for (double& v : out) v /= rms;
+  scale_to_unit_rms(out);
   return out;
 }
 

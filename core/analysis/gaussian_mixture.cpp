@@ -8,9 +8,10 @@
 #include <thread>
 
 #include "core/analysis/curve_peaks.h"
-#include "core/base/parallel.h"
-
 #include "core/analysis/gaussian_mixture_em.h"
+#include "core/base/parallel.h"
+#include "core/base/quantile.h"
+
 namespace kosei {
 namespace {
 
@@ -23,7 +24,6 @@ using mixture_detail::initial_centres;
 using mixture_detail::initial_params;
 using mixture_detail::kInvSqrt2Pi;
 using mixture_detail::Params;
-using mixture_detail::percentile;
 using mixture_detail::run_em;
 using mixture_detail::Samples;
 using mixture_detail::warm_params;
@@ -108,7 +108,7 @@ GaussianMixture fit_whole(std::span<const double> curve, const MixtureOptions& o
   const std::vector<double> xs = smooth_gaussian(clamped, options.init_smoothing);
   const std::vector<CurvePeak> peaks = persistent_peaks(xs);
   const double floor_level =
-      options.floor_percentile > 0.0 ? percentile(xs, options.floor_percentile) : 0.0;
+      options.floor_percentile > 0.0 ? lower_quantile(xs, options.floor_percentile) : 0.0;
   if (options.components > 0)
     return to_mixture(fit_k(data, xs, peaks, options.components, floor_level, options), data);
   const Bounds bounds = bounds_for(options, data.length);

@@ -50,7 +50,6 @@ double bic(const Fit& fit, const Samples& d);
 
 // Starting values (gaussian_mixture_init.cpp).
 std::vector<double> initial_centres(const std::vector<CurvePeak>& peaks, int k, int length);
-double percentile(std::vector<double> x, double q);
 Params initial_params(const std::vector<double>& xs, std::vector<double> centres,
                       const Samples& data, const Bounds& bounds, double floor_level);
 Bounds bounds_for(const MixtureOptions& o, int length);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/analysis/gaussian_mixture_em.h"
+#include "core/base/quantile.h"
 
 namespace kosei::mixture_detail {
 namespace {
@@ -40,12 +41,6 @@ std::vector<double> initial_centres(const std::vector<CurvePeak>& peaks, int k, 
   return centres;
 }
 
-double percentile(std::vector<double> x, double q) {
-  const auto k = static_cast<std::size_t>(q * static_cast<double>(x.size() - 1));
-  std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(k), x.end());
-  return x[k];
-}
-
 Params initial_params(const std::vector<double>& xs, std::vector<double> centres,
                       const Samples& data, const Bounds& bounds, double floor_level) {
   Params p;
@@ -78,7 +73,7 @@ Bounds bounds_for(const MixtureOptions& o, int length) {
 std::vector<double> clear_peak_centres(const std::vector<double>& xs,
                                        const std::vector<CurvePeak>& peaks,
                                        const MixtureOptions& o) {
-  const double level = percentile(xs, 0.95);
+  const double level = lower_quantile(xs, 0.95);
   std::vector<double> centres;
   for (const CurvePeak& p : peaks)
     if (p.persistence >= o.clear_relative * p.height && p.persistence >= o.clear_absolute * level)

@@ -22,4 +22,10 @@ double quantile(std::span<const double> values, double q) {
   return at_lo + (rank - static_cast<double>(lo)) * (at_hi - at_lo);
 }
 
+double lower_quantile(std::vector<double> values, double q) {
+  const auto k = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1));
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+  return values[k];
+}
+
 }  // namespace kosei

@@ -27,6 +27,14 @@ TEST(Quantile, EmptyAndOutOfRange) {
   EXPECT_EQ(quantile(v, 7.0), 9.0);
 }
 
+TEST(Quantile, LowerQuantileTakesTheRankBelow) {
+  const std::vector<double> v = {5, 1, 4, 2, 3};
+  EXPECT_EQ(lower_quantile(v, 0.0), 1.0);
+  EXPECT_EQ(lower_quantile(v, 0.5), 3.0);
+  EXPECT_EQ(lower_quantile(v, 0.95), 4.0);  // rank 3.8: the fourth smallest
+  EXPECT_EQ(lower_quantile(v, 1.0), 5.0);
+}
+
 // The same bits as the definition on a fully sorted copy, ties and all.
 TEST(Quantile, EqualsSortedDefinitionBitForBit) {
   std::mt19937 rng(5);

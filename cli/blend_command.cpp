@@ -117,7 +117,7 @@ Result<BlendRatios> blend_ratios(const Args& args, const RatioShape& shape, cons
   if (session && session->ratios) {
     if (all_given) {
       r.style_gain = session->ratios->style_gain;
-    } else if (std::string p = validate_ratios(*session->ratios, shape); !p.empty()) {
+    } else if (std::string p = problem_of(validate_ratios(*session->ratios, shape)); !p.empty()) {
       return Error{session_path, 0, "its ratios do not fit the analysis: " + p};
     } else {
       r = *session->ratios;
@@ -217,7 +217,7 @@ Result<BlendOutcome> run_blend_request(const BlendRequest& r) {
   if (!shape) return shape.error();
   auto ratios = blend_ratios(r.args, *shape, session, r.session_path);
   if (!ratios) return ratios.error();
-  if (std::string p = validate_ratios(*ratios, *shape); !p.empty()) return Error{"", 0, p};
+  if (Status p = validate_ratios(*ratios, *shape); !p) return p.error();
 
   auto blend = blend_output(*analysis, *ratios, r.cleanup);
   if (!blend) return blend.error();

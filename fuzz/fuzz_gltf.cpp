@@ -11,6 +11,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
   kosei::Result<kosei::Motion> motion =
       kosei::parse_gltf(bytes, "fuzz.glb", "/nonexistent-kosei-fuzz-dir");
-  if (motion && !kosei::validate_motion(*motion).empty()) std::abort();  // accepted but invalid
+  if (motion && !kosei::validate_motion(*motion).ok()) std::abort();  // accepted but invalid
   return 0;
 }

@@ -72,7 +72,8 @@ Skeleton skeleton_from(const std::vector<std::string>& names, const std::vector<
     s.channels.push_back(j == 0 ? std::vector<C>{C::Xposition, C::Yposition, C::Zposition,
                                                  C::Zrotation, C::Xrotation, C::Yrotation}
                                 : std::vector<C>{C::Zrotation, C::Xrotation, C::Yrotation});
-  if (std::string e = validate_skeleton(s); !e.empty()) throw_error("Motion.from_arrays: " + e);
+  if (std::string e = problem_of(validate_skeleton(s)); !e.empty())
+    throw_error("Motion.from_arrays: " + e);
   return s;
 }
 
@@ -96,7 +97,8 @@ Motion motion_from_arrays(
   const double* q = rotations.data();
   for (size_t i = 0; i < m.rotations.size(); ++i)
     m.rotations[i] = Quat(q[4 * i + 3], q[4 * i], q[4 * i + 1], q[4 * i + 2]);
-  if (std::string e = validate_motion(m); !e.empty()) throw_error("Motion.from_arrays: " + e);
+  if (std::string e = problem_of(validate_motion(m)); !e.empty())
+    throw_error("Motion.from_arrays: " + e);
   return m;
 }
 

@@ -98,7 +98,7 @@ Ratios make_ratios(const py::object& stop_time, const py::object& stop_pose,
 BlendRatios blend_ratios_for(const Analysis& analysis, const Ratios& r) {
   const RatioShape shape = value(ratio_shape(analysis));
   BlendRatios out = value(apply_ratio_settings(equal_ratios(shape), r.settings));
-  if (std::string p = validate_ratios(out, shape); !p.empty()) throw_error(p);
+  if (std::string p = problem_of(validate_ratios(out, shape)); !p.empty()) throw_error(p);
   return out;
 }
 

@@ -44,7 +44,7 @@ Status BlendEditor::adopt(std::shared_ptr<const Analysis> analysis,
   }
   BlendRatios ratios = even_ratios(*shape);
   const bool same_shape = ready() && shape_ == *shape;
-  if (wanted && validate_ratios(*wanted, *shape).empty())
+  if (wanted && validate_ratios(*wanted, *shape).ok())
     ratios = *wanted;
   else if (same_shape)
     ratios = ratios_;

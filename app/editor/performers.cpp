@@ -93,7 +93,7 @@ void load_file_performers(AppState& state, const std::vector<std::string>& files
       state.errors.push_back(motion.error().what());
       continue;
     }
-    if (std::string problem = validate_motion(*motion); !problem.empty()) {
+    if (std::string problem = problem_of(validate_motion(*motion)); !problem.empty()) {
       state.errors.push_back(path + ": " + problem);
       continue;
     }

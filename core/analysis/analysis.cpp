@@ -88,7 +88,7 @@ Result<PerformerAnalysis> load_performer(NamedMotion& input, bool mirror, double
   p.source_frames = input.motion.frame_count;
   p.source_fps = input.motion.fps();
   p.mirrored = mirror;
-  if (std::string bad = validate_motion(input.motion); !bad.empty())
+  if (std::string bad = problem_of(validate_motion(input.motion)); !bad.empty())
     return performer_error(input, bad);
   if (input.motion.frame_count < 2) return performer_error(input, "needs at least two frames");
   BodyMap map = find_body_map(input.motion.skeleton);

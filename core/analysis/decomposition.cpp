@@ -198,7 +198,10 @@ JointBoundaries part_boundaries(const Skeleton& s, const BodyMap& map,
   return b;
 }
 
-std::string validate_boundaries(const JointBoundaries& b, int frame_count, int joint_count) {
+namespace {
+
+// The first problem validate_boundaries() reports, empty when there is none.
+std::string boundaries_problem(const JointBoundaries& b, int frame_count, int joint_count) {
   if (static_cast<int>(b.list_of_joint.size()) != joint_count)
     return "the boundaries name a list for " + std::to_string(b.list_of_joint.size()) +
            " joints, the motion has " + std::to_string(joint_count);
@@ -217,6 +220,12 @@ std::string validate_boundaries(const JointBoundaries& b, int frame_count, int j
   return {};
 }
 
+}  // namespace
+
+Status validate_boundaries(const JointBoundaries& b, int frame_count, int joint_count) {
+  return status_from_problem(boundaries_problem(b, frame_count, joint_count));
+}
+
 Quat basic_key_rotation(const BoundaryKey& a, const BoundaryKey& b, double s, bool heading_joint) {
   if (!heading_joint) return basic_rotation(a.rotation, b.rotation, s);
   return basic_heading_rotation({a.heading, a.tilt}, {b.heading, b.tilt}, s);
@@ -232,7 +241,7 @@ Result<Decomposition> decompose(const Motion& motion, const BodyMap& map,
                                 const JointBoundaries& boundaries, ReconstructionError* check) {
   if (motion.frame_count < 1) return Error{"", 0, "the motion has no frames to decompose"};
   const int joints = motion.joint_count(), frames = motion.frame_count;
-  if (std::string p = validate_boundaries(boundaries, frames, joints); !p.empty())
+  if (std::string p = problem_of(validate_boundaries(boundaries, frames, joints)); !p.empty())
     return Error{"", 0, p};
   Decomposition d;
   d.frame_count = frames;
@@ -259,7 +268,10 @@ Result<Decomposition> decompose(const Motion& motion, const BodyMap& map,
   return d;
 }
 
-std::string validate_decomposition(const Decomposition& d) {
+namespace {
+
+// The first problem validate_decomposition() reports, empty when there is none.
+std::string decomposition_problem(const Decomposition& d) {
   if (d.frame_count < 0 || d.joint_count < 0) return "negative frame or joint count";
   const size_t n = static_cast<size_t>(d.frame_count) * d.joint_count;
   if (d.style.size() != n) return "style count does not match frames x joints";
@@ -277,6 +289,12 @@ std::string validate_decomposition(const Decomposition& d) {
         return "the boundary keys of joint " + std::to_string(j) + " are not in frame order";
   }
   return {};
+}
+
+}  // namespace
+
+Status validate_decomposition(const Decomposition& d) {
+  return status_from_problem(decomposition_problem(d));
 }
 
 Quat basic_rotation_at(const Decomposition& d, int joint, double t) {

@@ -92,10 +92,10 @@ JointBoundaries shared_boundaries(std::vector<int> list, int joint_count);
 JointBoundaries part_boundaries(const Skeleton& skeleton, const BodyMap& map,
                                 const std::array<std::vector<int>, kBodyPartCount>& part_frames);
 
-// Empty when `boundaries` is valid for frame_count frames and joint_count joints, otherwise the
-// first problem (list_of_joint size, an index out of range, a referenced list that is not valid).
-std::string validate_boundaries(const JointBoundaries& boundaries, int frame_count,
-                                int joint_count);
+// Ok when `boundaries` is valid for frame_count frames and joint_count joints, otherwise an Error
+// naming the first problem (list_of_joint size, an index out of range, a referenced list that is
+// not valid).
+Status validate_boundaries(const JointBoundaries& boundaries, int frame_count, int joint_count);
 
 // --- Decomposition ------------------------------------------------------------------------------
 
@@ -151,10 +151,10 @@ Result<Decomposition> decompose(const Motion& motion, const BodyMap& map,
                                 const JointBoundaries& boundaries,
                                 ReconstructionError* check = nullptr);
 
-// Empty when the sizes of `d` agree (style, root_style, translation_style, keys and heading_joint
+// Ok when the sizes of `d` agree (style, root_style, translation_style, keys and heading_joint
 // against frame_count and joint_count, at least one key per joint, key frames non-decreasing),
-// otherwise the first problem.
-std::string validate_decomposition(const Decomposition& d);
+// otherwise an Error naming the first problem.
+Status validate_decomposition(const Decomposition& d);
 
 // The basic rotation of `joint` at frame t: basic_key_rotation between the keys around t, with
 // s = segment_parameter(t, ...); constant before the first and after the last key. A frame on a

@@ -60,4 +60,16 @@ class Result {
 struct Ok {};
 using Status = Result<Ok>;
 
+// Validation (validate_motion(), validate_ratios(), ...) returns a Status like every other check:
+// Ok, or an Error with no file and no line whose message names the first problem. These two
+// convert from and to the problem's text.
+inline Status status_from_problem(std::string problem) {
+  if (problem.empty()) return Ok{};
+  return Error{"", 0, std::move(problem)};
+}
+// The error's message, empty for Ok (tests compare it with "", callers prefix it).
+inline std::string problem_of(const Status& status) {
+  return status.ok() ? std::string() : status.error().what();
+}
+
 }  // namespace kosei

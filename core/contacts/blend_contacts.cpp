@@ -81,7 +81,7 @@ std::vector<std::uint8_t> transfer_contact_flags(std::span<const std::vector<std
 Result<GroundContacts> blend_contacts(const Analysis& analysis, const Synthesiser& synthesiser,
                                       std::span<const GroundContacts> performers,
                                       const ContactOptions& options) {
-  if (std::string p = validate_contact_options(options); !p.empty()) return Error{"", 0, p};
+  if (Status p = validate_contact_options(options); !p) return p.error();
   const SynthesisSetup& setup = synthesiser.setup();
   const int k_count = setup.performers;
   if (static_cast<int>(performers.size()) != k_count)

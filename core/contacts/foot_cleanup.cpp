@@ -223,7 +223,10 @@ void apply_leg(Motion& m, int f, const Leg& leg, const std::vector<Transform>& x
 
 }  // namespace
 
-std::string validate_cleanup_options(const CleanupOptions& o, int frame_count) {
+namespace {
+
+// The first problem validate_cleanup_options() reports, empty when there is none.
+std::string cleanup_options_problem(const CleanupOptions& o, int frame_count) {
   if (!std::isfinite(o.window_s) || o.window_s < 0.0) return "the window must be >= 0 seconds";
   if (!(o.max_reach > 0.0 && o.max_reach <= 1.0)) return "max_reach must be within (0, 1]";
   if (!(o.strength >= 0.0 && o.strength <= 1.0)) return "the strength must be within [0, 1]";
@@ -233,11 +236,17 @@ std::string validate_cleanup_options(const CleanupOptions& o, int frame_count) {
   return {};
 }
 
+}  // namespace
+
+Status validate_cleanup_options(const CleanupOptions& o, int frame_count) {
+  return status_from_problem(cleanup_options_problem(o, frame_count));
+}
+
 Result<CleanupStats> clean_foot_contacts(Motion& motion, const BodyMap& map,
                                          const GroundContacts& contacts,
                                          const CleanupOptions& options) {
   const int n = motion.frame_count;
-  if (std::string p = validate_cleanup_options(options, n); !p.empty()) return Error{"", 0, p};
+  if (Status p = validate_cleanup_options(options, n); !p) return p.error();
   std::array<Leg, 2> legs;
   for (int side = 0; side < 2; ++side) {
     const FootContacts& foot = contacts.feet[side];

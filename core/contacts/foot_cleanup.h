@@ -58,9 +58,9 @@ struct CleanupStats {
   double max_target_error = 0.0;
 };
 
-// Empty when the options are valid (window >= 0, max_reach in (0, 1], strength in [0, 1], a frame
-// range inside the motion), otherwise the first problem.
-std::string validate_cleanup_options(const CleanupOptions& options, int frame_count);
+// Ok when the options are valid (window >= 0, max_reach in (0, 1], strength in [0, 1], a frame
+// range inside the motion), otherwise an Error naming the first problem.
+Status validate_cleanup_options(const CleanupOptions& options, int frame_count);
 
 // Cleans `motion` in place (see above). `contacts` are the motion's (their flags have
 // motion.frame_count entries), `map` its body map. Errors: invalid options, contacts of another

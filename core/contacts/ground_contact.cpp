@@ -51,7 +51,10 @@ int frames_in(double seconds, double fps, int least) {
 
 }  // namespace
 
-std::string validate_contact_options(const ContactOptions& o) {
+namespace {
+
+// The first problem validate_contact_options() reports, empty when there is none.
+std::string contact_options_problem(const ContactOptions& o) {
   const double values[] = {o.floor_percentile, o.enter_height,   o.exit_height, o.enter_speed,
                            o.exit_speed,       o.speed_window_s, o.min_gap_s,   o.min_duration_s};
   for (double v : values)
@@ -60,6 +63,12 @@ std::string validate_contact_options(const ContactOptions& o) {
   if (o.exit_height < o.enter_height) return "the exit height must not be below the enter height";
   if (o.exit_speed < o.enter_speed) return "the exit speed must not be below the enter speed";
   return {};
+}
+
+}  // namespace
+
+Status validate_contact_options(const ContactOptions& o) {
+  return status_from_problem(contact_options_problem(o));
 }
 
 std::vector<Vec3> foot_point_track(const Motion& motion, const FootPoint& point) {
@@ -130,7 +139,7 @@ double estimate_floor(const Motion& motion, const std::vector<FootPoint>& points
 
 Result<GroundContacts> detect_ground_contacts(const Motion& motion, const BodyMap& map,
                                               const ContactOptions& options) {
-  if (std::string p = validate_contact_options(options); !p.empty()) return Error{"", 0, p};
+  if (Status p = validate_contact_options(options); !p) return p.error();
   if (motion.frame_count < 1) return Error{"", 0, "contact detection needs a motion with frames"};
   GroundContacts out;
   out.height = motion_height(motion, map);

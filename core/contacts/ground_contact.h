@@ -43,9 +43,9 @@ struct ContactOptions {
   double min_duration_s = 0.1;
 };
 
-// Empty when the options are valid (finite, non-negative, exit >= enter, percentile in [0, 1]),
-// otherwise the first problem.
-std::string validate_contact_options(const ContactOptions& options);
+// Ok when the options are valid (finite, non-negative, exit >= enter, percentile in [0, 1]),
+// otherwise an Error naming the first problem.
+Status validate_contact_options(const ContactOptions& options);
 
 // A contact: frames first..last, both included (first <= last).
 struct ContactInterval {

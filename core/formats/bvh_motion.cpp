@@ -32,7 +32,7 @@ void rotate_by_axis(std::array<double, 4>& q, Axis axis, double degrees) {
 
 // Problems a hand-built BvhFile may have that the parser rules out; empty when consistent.
 std::string check_file(const BvhFile& file) {
-  if (std::string s = validate_skeleton(file.skeleton); !s.empty()) return s;
+  if (std::string s = problem_of(validate_skeleton(file.skeleton)); !s.empty()) return s;
   size_t channels = 0;
   for (const auto& layout : file.skeleton.channels) channels += layout.size();
   if (channels != static_cast<size_t>(file.channel_count))

@@ -171,7 +171,7 @@ std::string bvh_text(const Motion& m, const BvhWriteOptions& options) {
 }
 
 Status save_bvh(const Motion& motion, const std::string& path, const BvhWriteOptions& options) {
-  if (std::string problem = validate_motion(motion); !problem.empty())
+  if (std::string problem = problem_of(validate_motion(motion)); !problem.empty())
     return Error{path, 0, "cannot save an invalid motion: " + problem};
   return write_file_atomic(path, bvh_text(motion, options));
 }

@@ -342,7 +342,7 @@ double gltf_units_to_metres(const Motion& motion) {
 
 Result<std::string> gltf_file_bytes(const Motion& motion, GltfContainer container,
                                     const GltfExportOptions& options) {
-  if (std::string problem = validate_motion(motion); !problem.empty())
+  if (std::string problem = problem_of(validate_motion(motion)); !problem.empty())
     return Error{"", 0, "cannot export an invalid motion: " + problem};
   if (motion.frame_count < 1) return Error{"", 0, "cannot export a motion without frames"};
   if (motion.joint_count() > kMaxJoints)

@@ -99,7 +99,7 @@ class MotionBuilder {
     m.resize(static_cast<int>(tb.times.size()), with_translations);
     for (int f = 0; f < m.frame_count; ++f)
       if (Status s = fill_frame(m, f, tb.times[f], tracks, above); !s.ok()) return s.error();
-    if (std::string problem = validate_motion(m); !problem.empty())
+    if (std::string problem = problem_of(validate_motion(m)); !problem.empty())
       return reader_.fail("the animation gives an invalid motion: " + problem);
     return m;
   }

@@ -18,8 +18,11 @@ void Motion::resize(int frames, bool with_translations) {
   }
 }
 
-std::string validate_motion(const Motion& m) {
-  if (std::string s = validate_skeleton(m.skeleton); !s.empty()) return s;
+namespace {
+
+// The first problem validate_motion() reports, empty when there is none.
+std::string motion_problem(const Motion& m) {
+  if (std::string s = problem_of(validate_skeleton(m.skeleton)); !s.empty()) return s;
   if (!(m.frame_time > 0.0) || !std::isfinite(m.frame_time)) return "frame time must be positive";
   if (m.frame_count < 0) return "negative frame count";
   const size_t n = static_cast<size_t>(m.frame_count) * m.joint_count();
@@ -40,6 +43,12 @@ std::string validate_motion(const Motion& m) {
   for (const Vec3& t : m.translations)
     if (!t.allFinite()) return "non-finite joint translation";
   return {};
+}
+
+}  // namespace
+
+Status validate_motion(const Motion& m) {
+  return status_from_problem(motion_problem(m));
 }
 
 namespace {

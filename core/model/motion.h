@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/result.h"
 #include "core/model/skeleton.h"
 
 namespace kosei {
@@ -57,8 +58,9 @@ struct Motion {
   void resize(int frames, bool with_translations);
 };
 
-// Checks sizes, finiteness and unit quaternions (|q| within 1e-6 of 1). Empty string when valid.
-std::string validate_motion(const Motion& motion);
+// Checks sizes, finiteness and unit quaternions (|q| within 1e-6 of 1). Ok when valid, otherwise
+// an Error describing the first problem.
+Status validate_motion(const Motion& motion);
 
 // World-space transform of one joint.
 struct Transform {

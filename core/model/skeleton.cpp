@@ -38,7 +38,10 @@ int Skeleton::add_joint(std::string name, int parent, const Vec3& offset,
   return joint_count() - 1;
 }
 
-std::string validate_skeleton(const Skeleton& s) {
+namespace {
+
+// The first problem validate_skeleton() reports, empty when there is none.
+std::string skeleton_problem(const Skeleton& s) {
   const size_t n = s.names.size();
   if (n == 0) return "skeleton has no joints";
   if (s.parents.size() != n || s.offsets.size() != n || s.channels.size() != n ||
@@ -54,6 +57,12 @@ std::string validate_skeleton(const Skeleton& s) {
     if (!s.offsets[j].allFinite()) return "joint '" + s.names[j] + "' has a non-finite offset";
   }
   return {};
+}
+
+}  // namespace
+
+Status validate_skeleton(const Skeleton& s) {
+  return status_from_problem(skeleton_problem(s));
 }
 
 }  // namespace kosei

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/base/math.h"
+#include "core/base/result.h"
 
 namespace kosei {
 
@@ -54,7 +55,7 @@ struct Skeleton {
 };
 
 // Checks the invariants above (sizes agree, depth-first parents, unique non-empty names).
-// Returns an empty string when valid, otherwise a description of the first problem.
-std::string validate_skeleton(const Skeleton& skeleton);
+// Ok when valid, otherwise an Error describing the first problem.
+Status validate_skeleton(const Skeleton& skeleton);
 
 }  // namespace kosei

@@ -332,9 +332,9 @@ bool any_joint_translated(const Skeleton& s) {
 
 Result<Motion> retarget(const Motion& motion, const BodyMap& map, const Skeleton& reference,
                         const BodyMap& reference_map) {
-  if (std::string bad = validate_motion(motion); !bad.empty())
+  if (std::string bad = problem_of(validate_motion(motion)); !bad.empty())
     return Error{"", 0, "cannot retarget: " + bad};
-  if (std::string bad = validate_skeleton(reference); !bad.empty())
+  if (std::string bad = problem_of(validate_skeleton(reference)); !bad.empty())
     return Error{"", 0, "cannot retarget onto the reference skeleton: " + bad};
   Result<JointCorrespondence> c = correspond_joints(motion.skeleton, map, reference, reference_map);
   if (!c) return c.error();

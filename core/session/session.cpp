@@ -406,7 +406,7 @@ BlendRatios read_blend(const Reader& r, const Json& j, int k) {
       out.limbs.push_back(read_list(r, r.member(j["limbs"], pl, name), pl + "/" + name, k));
     }
   }
-  if (std::string problem = validate_ratios(out, ratio_shape_of(out)); !problem.empty())
+  if (std::string problem = problem_of(validate_ratios(out, ratio_shape_of(out))); !problem.empty())
     r.fail(p, problem);
   return out;
 }

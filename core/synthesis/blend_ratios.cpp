@@ -132,7 +132,10 @@ RatioShape ratio_shape_of(const BlendRatios& ratios) {
   return s;
 }
 
-std::string validate_ratios(const BlendRatios& r, const RatioShape& shape) {
+namespace {
+
+// The first problem validate_ratios() reports, empty when there is none.
+std::string ratios_problem(const BlendRatios& r, const RatioShape& shape) {
   if (r.performers != shape.performers)
     return "the ratios are for " + std::to_string(r.performers) + " performers, the analysis has " +
            std::to_string(shape.performers);
@@ -151,6 +154,12 @@ std::string validate_ratios(const BlendRatios& r, const RatioShape& shape) {
     return "style gain " + number(r.style_gain) + " is not a number in [" + number(kMinStyleGain) +
            ", " + number(kMaxStyleGain) + "]";
   return {};
+}
+
+}  // namespace
+
+Status validate_ratios(const BlendRatios& r, const RatioShape& shape) {
+  return status_from_problem(ratios_problem(r, shape));
 }
 
 }  // namespace kosei

@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include "core/base/result.h"
+
 namespace kosei {
 
 // Bounds of a single weight: exaggeration up to "as far again as the difference" either way.
@@ -100,10 +102,11 @@ inline std::span<const double> entry_weights(const std::vector<double>& aspect, 
 // The shape `ratios` has (its sizes divided by the performer count; segments = style entries).
 RatioShape ratio_shape_of(const BlendRatios& ratios);
 
-// Empty when `ratios` fits `shape` (performer count, every list's sizes) and is valid: every
+// Ok when `ratios` fits `shape` (performer count, every list's sizes) and is valid: every
 // weight finite and within [kMinBlendWeight, kMaxBlendWeight], every weight vector summing to 1
 // within 1e-9, the style gain finite and within [kMinStyleGain, kMaxStyleGain]. Otherwise the
-// first problem, naming the list, aspect and entry ("body stop_pose 3: weights sum to 1.2").
-std::string validate_ratios(const BlendRatios& ratios, const RatioShape& shape);
+// first problem as an Error, naming the list, aspect and entry ("body stop_pose 3: weights sum to
+// 1.2").
+Status validate_ratios(const BlendRatios& ratios, const RatioShape& shape);
 
 }  // namespace kosei

@@ -117,7 +117,7 @@ Synthesiser::Synthesiser(const Analysis& analysis, SynthesisSetup setup)
 Result<Synthesiser> Synthesiser::create(const Analysis& analysis, const BlendRatios& ratios) {
   auto setup = synthesis_setup(analysis);
   if (!setup) return setup.error();
-  if (std::string p = validate_ratios(ratios, setup->shape); !p.empty()) return Error{"", 0, p};
+  if (Status p = validate_ratios(ratios, setup->shape); !p) return p.error();
   Synthesiser s(analysis, std::move(setup.value()));
   s.ratios_ = ratios;
   s.frames_ = s.blended_frames(ratios);
@@ -152,7 +152,7 @@ std::vector<std::vector<double>> Synthesiser::blended_frames(const BlendRatios& 
 }
 
 Status Synthesiser::update(const BlendRatios& ratios) {
-  if (std::string p = validate_ratios(ratios, setup_.shape); !p.empty()) return Error{"", 0, p};
+  if (Status p = validate_ratios(ratios, setup_.shape); !p) return p.error();
   work_ = {};
   const BlendRatios old = std::move(ratios_);
   ratios_ = ratios;

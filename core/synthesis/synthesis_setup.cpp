@@ -98,7 +98,7 @@ Status check_decompositions(const Analysis& a, SynthesisSetup& s) {
   for (int k = 0; k < s.performers; ++k) {
     const PerformerAnalysis& p = a.performers[k];
     const Decomposition& d = p.decomposition;
-    if (!validate_decomposition(d).empty() || d.frame_count != p.motion.frame_count)
+    if (!validate_decomposition(d).ok() || d.frame_count != p.motion.frame_count)
       return Error{p.name, 0, "its decomposition does not match its motion"};
     for (int j = 0; j < joints; ++j) {
       const size_t kj = static_cast<size_t>(k) * joints + j;

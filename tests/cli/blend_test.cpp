@@ -51,7 +51,7 @@ TEST(CliBlend, BlendsTheSalsaPairAndPrintsASummary) {
   auto m = load_motion(out.string());
   ASSERT_TRUE(m.ok()) << m.error().what();
   EXPECT_EQ(m->frame_count, 1197);
-  EXPECT_EQ(validate_motion(*m), "");
+  EXPECT_EQ(problem_of(validate_motion(*m)), "");
 }
 
 TEST(CliBlend, RatioOneGivesBackThePreparedFirstPerformer) {

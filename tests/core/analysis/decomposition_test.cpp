@@ -52,9 +52,9 @@ void expect_exact_round_trip(const Motion& m, const BodyMap& map, const JointBou
                              const std::string& label) {
   Result<Decomposition> d = decompose(m, map, b);
   ASSERT_TRUE(d.ok()) << label << ": " << d.error().what();
-  ASSERT_EQ(validate_decomposition(*d), "") << label;
+  ASSERT_EQ(problem_of(validate_decomposition(*d)), "") << label;
   const Motion back = recompose(m, *d);
-  ASSERT_EQ(validate_motion(back), "") << label;
+  ASSERT_EQ(problem_of(validate_motion(back)), "") << label;
   const Errors e = compare(m, back);
   EXPECT_LE(e.rotation, 1e-10) << label;  // required: 1e-5 rad
   EXPECT_LE(e.translation, 1e-9) << label;
@@ -95,7 +95,7 @@ Skeleton small_rig() {
   const int hips = s.add_joint("Hips", -1, Vec3(0, 1, 0), kAll);
   const int spine = s.add_joint("Spine", hips, Vec3(0, 0.2, 0), kRot);
   s.add_joint("LeftArm", spine, Vec3(0.2, 0.2, 0), kRot);
-  EXPECT_EQ(validate_skeleton(s), "");
+  EXPECT_EQ(problem_of(validate_skeleton(s)), "");
   return s;
 }
 
@@ -223,7 +223,7 @@ TEST(Decomposition, BasicMotionEqualsTheInputAtEveryBoundary) {
       decompose(m, map, part_boundaries(m.skeleton, map, p.truth.stop_frames));
   ASSERT_TRUE(d.ok()) << d.error().what();
   const Motion basic = basic_motion(m, *d);
-  ASSERT_EQ(validate_motion(basic), "");
+  ASSERT_EQ(problem_of(validate_motion(basic)), "");
   double inside = 0.0;
   for (int j = 0; j < m.joint_count(); ++j) {
     for (const BoundaryKey& k : d->keys[j]) {

@@ -79,7 +79,7 @@ Rig make_rig(bool tilt, int frames = 480) {
     rig.motion.rotation(f, spine) = pelvis_tilt.conjugate();
     rig.motion.translations[static_cast<size_t>(f) * s.joint_count() + hand] = hand_path(t);
   }
-  EXPECT_EQ(validate_motion(rig.motion), "");
+  EXPECT_EQ(problem_of(validate_motion(rig.motion)), "");
   rig.map.joints[static_cast<int>(BodyPart::Waist)] = hips;
   rig.map.joints[static_cast<int>(BodyPart::LeftHand)] = hand;
   rig.map.joints[static_cast<int>(BodyPart::LeftFoot)] = lfoot;
@@ -314,7 +314,7 @@ TEST(EffectorVelocity, SalsaStartupTransientsAreRepairedNotNormalisedBy) {
   trimmed.root_positions.erase(trimmed.root_positions.begin(),
                                trimmed.root_positions.begin() + skip);
   trimmed.rotations.erase(trimmed.rotations.begin(), trimmed.rotations.begin() + skip * joints);
-  ASSERT_EQ(validate_motion(trimmed), "");
+  ASSERT_EQ(problem_of(validate_motion(trimmed)), "");
   const EffectorVelocities t = effector_velocities(trimmed, map, kFour);
   EXPECT_NEAR(v.scale / t.scale, 1.0, 0.03);
   // The transient (hands jumping about 18 cm per frame) is repaired: the first frames lie in

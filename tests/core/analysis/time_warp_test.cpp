@@ -68,7 +68,7 @@ TEST(TimeWarp, WarpedCopyShowsTheOriginalAtTheWarpedTime) {
     ++exact;
   }
   EXPECT_GE(exact, 1);  // frame 0 at least
-  EXPECT_TRUE(validate_motion(copy).empty());
+  EXPECT_TRUE(problem_of(validate_motion(copy)).empty());
 }
 
 }  // namespace

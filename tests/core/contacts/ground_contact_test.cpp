@@ -183,10 +183,10 @@ TEST(GroundContact, FootWithoutToeUsesItsEndSite) {
 TEST(GroundContact, RejectsBadOptions) {
   ContactOptions o;
   o.exit_height = 0.5 * o.enter_height;
-  EXPECT_FALSE(validate_contact_options(o).empty());
+  EXPECT_FALSE(problem_of(validate_contact_options(o)).empty());
   const SteppingFigure fig = stepping_figure(30.0, 1.0, 0.0);
   EXPECT_FALSE(detect_ground_contacts(fig.motion, find_body_map(fig.motion.skeleton), o).ok());
-  EXPECT_TRUE(validate_contact_options({}).empty());
+  EXPECT_TRUE(problem_of(validate_contact_options({})).empty());
 }
 
 }  // namespace

@@ -196,7 +196,7 @@ TEST(Demo, IsDeterministicAndSeeded) {
 TEST(Demo, MotionsAreValidLongAndFullBody) {
   for (const DemoPerformer& p : generate_demo_pair()) {
     const Motion& m = p.motion;
-    EXPECT_EQ(validate_motion(m), "") << p.name;
+    EXPECT_EQ(problem_of(validate_motion(m)), "") << p.name;
     EXPECT_GE(m.joint_count(), 20);
     EXPECT_DOUBLE_EQ(m.fps(), 120.0);
     EXPECT_GE(m.duration(), 8.0);
@@ -211,7 +211,7 @@ TEST(Demo, MotionsAreValidLongAndFullBody) {
   slow.fps = 60.0;
   const auto at60 = generate_demo_pair(slow);
   EXPECT_EQ(at60[0].motion.frame_count, 601);
-  EXPECT_EQ(validate_motion(at60[1].motion), "");
+  EXPECT_EQ(problem_of(validate_motion(at60[1].motion)), "");
 }
 
 TEST(Demo, SkeletonHasCmuNamesAChannelLayoutAndAStandingTPose) {
@@ -503,7 +503,7 @@ TEST(Demo, OtherSeedsKeepTheProperties) {
     o.seed = seed;
     for (const DemoPerformer& p : generate_demo_pair(o)) {
       SCOPED_TRACE(seed);
-      EXPECT_EQ(validate_motion(p.motion), "");
+      EXPECT_EQ(problem_of(validate_motion(p.motion)), "");
       for (const auto& frames : p.truth.stop_frames)
         for (size_t i = 1; i < frames.size(); ++i) EXPECT_GT(frames[i] - frames[i - 1], 30);
       expect_bell_shaped_left_hand(p);

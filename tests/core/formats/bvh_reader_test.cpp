@@ -59,7 +59,7 @@ TEST(BvhReader, ParsesHierarchyChannelsAndValues) {
   ASSERT_EQ(f.values.size(), 18u);
   EXPECT_EQ(f.values[3], 10.0);
   EXPECT_EQ(f.values[17], -7.0);
-  EXPECT_EQ(validate_skeleton(f.skeleton), "");
+  EXPECT_EQ(problem_of(validate_skeleton(f.skeleton)), "");
 }
 
 TEST(BvhReader, BomCrlfAndTabsParseLikeThePlainFile) {
@@ -397,7 +397,7 @@ TEST(BvhReaderErrors, TruncatedAndCorruptedFilesNeverCrash) {
     bad[rng() % bad.size()] = static_cast<char>(rng());
     const auto r = parse_bvh_text(bad, "flip.bvh");
     if (r.ok()) {
-      EXPECT_EQ(validate_skeleton(r->skeleton), "");
+      EXPECT_EQ(problem_of(validate_skeleton(r->skeleton)), "");
     } else {
       EXPECT_GE(r.error().line, 1);
     }
@@ -456,7 +456,7 @@ Eigen::Matrix3d rz(double d) {
 TEST(BvhMotion, ComposesRotationsInEachJointsChannelOrder) {
   const auto m = parse_bvh(join_lines(small_bvh_lines()), "ok.bvh");
   ASSERT_TRUE(m.ok()) << m.error().what();
-  EXPECT_EQ(validate_motion(*m), "");
+  EXPECT_EQ(problem_of(validate_motion(*m)), "");
   // Root: Zrotation 10, Xrotation 20, Yrotation 30. Chest: Zrotation 5, Yrotation 6, Xrotation 7.
   EXPECT_LT((m->rotation(0, 0).toRotationMatrix() - rz(10) * rx(20) * ry(30)).norm(), 1e-12);
   EXPECT_LT((m->rotation(0, 1).toRotationMatrix() - rz(5) * ry(6) * rx(7)).norm(), 1e-12);

@@ -130,7 +130,7 @@ Skeleton build(const Humanoid& h) {
       j = s.add_joint(sided(h, b.name, side), j, on_side(left_offset(b.role), side), kRot);
     s.end_sites[j] = Vec3(0, 0, 0.04);
   }
-  EXPECT_EQ(validate_skeleton(s), "");
+  EXPECT_EQ(problem_of(validate_skeleton(s)), "");
   return s;
 }
 

@@ -37,7 +37,7 @@ TEST(SmplSkeleton, TableEqualsTheSharedOffsetsFile) {
 
 TEST(SmplSkeleton, IsAValidDepthFirstSkeletonWithBvhChannels) {
   const Skeleton s = smpl_skeleton();
-  EXPECT_EQ(validate_skeleton(s), "");
+  EXPECT_EQ(problem_of(validate_skeleton(s)), "");
   EXPECT_EQ(s.joint_count(), kSmplJointCount);
   EXPECT_EQ(s.channels[0].size(), 6u);
   EXPECT_TRUE(s.has_position_channels(0));
@@ -53,7 +53,7 @@ TEST(SmplMotion, AxisAngleIsTheRotationVectorAndTransIsThePelvis) {
   poses[3 * 16 + 1] = -1e-14;       // frame 0, l_shoulder: a tiny turn about -Y
   auto m = smpl_motion(poses, trans, 60.0);
   ASSERT_TRUE(m.ok()) << m.error().what();
-  EXPECT_EQ(validate_motion(*m), "");
+  EXPECT_EQ(problem_of(validate_motion(*m)), "");
   EXPECT_EQ(m->frame_count, 2);
   EXPECT_DOUBLE_EQ(m->fps(), 60.0);
   EXPECT_EQ(m->root_positions[1], Vec3(0.3, 1.0, 0.0));

@@ -69,7 +69,7 @@ TEST(Timebase, ResamplingReproducesConstantVelocityMotion) {
   const Motion out = resample(m, 50.0);
   ASSERT_EQ(out.frame_count, 51);
   EXPECT_EQ(out.frame_time, 1.0 / 50.0);
-  EXPECT_EQ(validate_motion(out), "");
+  EXPECT_EQ(problem_of(validate_motion(out)), "");
   const Motion expected = spinning(51, 1.0 / 50.0, true);
   for (int f = 0; f < out.frame_count; ++f) {
     for (int j = 0; j < 2; ++j)

@@ -35,7 +35,7 @@ Skeleton cmu_like() {
     const int arm = s.add_joint(p + "Arm", spine, Vec3(0.2 * x, 0.2, 0), kRot);
     s.add_joint(p + "Hand", arm, Vec3(0.5 * x, 0, 0), kRot);
   }
-  EXPECT_EQ(validate_skeleton(s), "");
+  EXPECT_EQ(problem_of(validate_skeleton(s)), "");
   return s;
 }
 

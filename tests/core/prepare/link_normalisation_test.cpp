@@ -65,7 +65,7 @@ Skeleton small_bandai_like() {
     const int arm = s.add_joint("UpperArm" + sfx, spine, Vec3(15 * x, 5, 0), kAll);
     s.add_joint("Hand" + sfx, arm, Vec3(50 * x, 0, 0), kAll);
   }
-  EXPECT_EQ(validate_skeleton(s), "");
+  EXPECT_EQ(problem_of(validate_skeleton(s)), "");
   return s;
 }
 

@@ -40,7 +40,7 @@ Skeleton small_humanoid() {
     const int foot = s.add_joint(p + "Foot", shin, Vec3(0.005 * x, -0.4, -0.02), kRot);
     if (side == 0) s.end_sites[foot] = Vec3(0.01, -0.05, 0.12);
   }
-  EXPECT_EQ(validate_skeleton(s), "");
+  EXPECT_EQ(problem_of(validate_skeleton(s)), "");
   return s;
 }
 
@@ -66,7 +66,7 @@ Motion random_motion(const Skeleton& s, int frames, unsigned seed) {
           s.offsets[j] + Vec3(u(rng), u(rng), u(rng));
     }
   }
-  EXPECT_EQ(validate_motion(m), "");
+  EXPECT_EQ(problem_of(validate_motion(m)), "");
   return m;
 }
 
@@ -109,7 +109,7 @@ TEST(MirrorMotion, WorldPositionsAreTheReflectedPartners) {
   for (const Vec3& n :
        {Vec3(Vec3::UnitX()), Vec3(0.6, 0.0, 0.8), Vec3(Vec3(1, 2, 3).normalized())}) {
     const Motion mirrored = mirror_motion(m, map, n);
-    EXPECT_EQ(validate_motion(mirrored), "");
+    EXPECT_EQ(problem_of(validate_motion(mirrored)), "");
     EXPECT_LT(max_reflection_error(m, mirrored, map.mirror_partner, n), 1e-12) << n.transpose();
   }
 }
@@ -235,7 +235,7 @@ TEST(MirrorSharedData, ReflectsEveryFileExactlyAndTwiceIsTheIdentity) {
     }
     for (const Vec3& normal : {n, Vec3(Vec3(1, 0, 1).normalized())}) {
       const Motion mirrored = mirror_motion(*m, map, normal);
-      EXPECT_EQ(validate_motion(mirrored), "");
+      EXPECT_EQ(problem_of(validate_motion(mirrored)), "");
       EXPECT_LT(max_reflection_error(*m, mirrored, map.mirror_partner, normal), 1e-9 * height);
       EXPECT_LT(max_difference(*m, mirror_motion(mirrored, map, normal)), 1e-9 * height);
     }

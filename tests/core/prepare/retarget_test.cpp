@@ -85,7 +85,7 @@ double largest_limb_difference(const Motion& source, const Motion& out) {
 }
 
 void expect_reference_layout(const Motion& out, const Motion& source, const Skeleton& reference) {
-  EXPECT_EQ(validate_motion(out), "");
+  EXPECT_EQ(problem_of(validate_motion(out)), "");
   EXPECT_EQ(out.skeleton.names, reference.names);
   EXPECT_EQ(out.skeleton.parents, reference.parents);
   EXPECT_EQ(out.skeleton.offsets, reference.offsets);
@@ -187,7 +187,7 @@ void analyse_and_blend(const NamedMotion& a, const NamedMotion& b) {
     SCOPED_TRACE(r);
     auto m = synthesise(*analysis, uniform_ratios(*shape, r, r, r));
     ASSERT_TRUE(m.ok()) << m.error().what();
-    EXPECT_EQ(validate_motion(*m), "");
+    EXPECT_EQ(problem_of(validate_motion(*m)), "");
     EXPECT_TRUE(finite(*m));
     EXPECT_EQ(m->skeleton.names, a.motion.skeleton.names);
     EXPECT_GE(m->frame_count, std::min(frames_a, frames_b));

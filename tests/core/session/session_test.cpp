@@ -177,7 +177,7 @@ Motion analyse_and_blend(const std::vector<std::string>& files, const AnalysisOp
   if (!a.ok()) return {};
   auto shape = ratio_shape(*a);
   EXPECT_TRUE(shape.ok());
-  EXPECT_EQ(validate_ratios(ratios, *shape), "");
+  EXPECT_EQ(problem_of(validate_ratios(ratios, *shape)), "");
   auto m = synthesise(*a, ratios);
   EXPECT_TRUE(m.ok()) << m.error().what();
   return m.ok() ? std::move(m.value()) : Motion{};

@@ -50,7 +50,7 @@ const Motion& demo(int k) {
 // Every value of `m` finite, every quaternion unit to 1e-9, and validate_motion() empty.
 void expect_finite_unit(const Motion& m, const std::string& what) {
   ASSERT_GE(m.frame_count, 1) << what;
-  EXPECT_EQ(validate_motion(m), "") << what;
+  EXPECT_EQ(problem_of(validate_motion(m)), "") << what;
   int bad = 0;
   for (const Quat& q : m.rotations)
     if (!q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-9) ++bad;
@@ -92,7 +92,7 @@ double height_of(const Analysis& a) {
 void expect_sound(const Analysis& a, const std::string& what) {
   for (const PerformerAnalysis& p : a.performers) {
     EXPECT_LT(p.max_reconstruction_error_rad, kExact) << what << " " << p.name;
-    EXPECT_EQ(validate_motion(p.motion), "") << what << " " << p.name;
+    EXPECT_EQ(problem_of(validate_motion(p.motion)), "") << what << " " << p.name;
   }
   auto shape = ratio_shape(a);
   ASSERT_TRUE(shape.ok()) << what << ": " << shape.error().what();

@@ -86,7 +86,7 @@ TEST(RatioSettings, MastersSetEveryListAndOverridesOnlyTheirEntry) {
   expected.limbs[1].stop_pose[8] = 0.0;
   expected.limbs[1].stop_pose[9] = 1.0;
   EXPECT_EQ(*r, expected);
-  EXPECT_EQ(validate_ratios(*r, shape(true)), "");
+  EXPECT_EQ(problem_of(validate_ratios(*r, shape(true))), "");
 }
 
 TEST(RatioSettings, OneRatioSpreadsOverThreePerformersLikeTheCli) {

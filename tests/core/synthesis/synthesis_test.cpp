@@ -225,7 +225,7 @@ TEST(SynthesisValidity, RatioPresetsHaveTheAnalysisShape) {
   const RatioShape shape{2, 4, {3, 5, 2, 6}};
   for (const BlendRatios& r : {uniform_ratios(shape, 0.3, 0.6, 0.9), performer_ratios(shape, 1),
                                style_transfer(shape, 0, 1)}) {
-    EXPECT_EQ(validate_ratios(r, shape), "");
+    EXPECT_EQ(problem_of(validate_ratios(r, shape)), "");
     EXPECT_EQ(ratio_shape_of(r), shape);
   }
   const BlendRatios t = style_transfer(shape, 0, 1);
@@ -488,7 +488,7 @@ TEST(Synthesis, ExtrapolationIsFiniteAndContinuous) {
       auto s = Synthesiser::create(*a, uniform_ratios(shape_of(*a), r, r, r));
       ASSERT_TRUE(s.ok());
       const Motion& m = s->motion();
-      EXPECT_EQ(validate_motion(m), "") << "r = " << r;
+      EXPECT_EQ(problem_of(validate_motion(m)), "") << "r = " << r;
       // 1.5 A - 0.5 B moves at most about twice as fast as the inputs (with a margin).
       expect_continuous(*a, m, 2.5, r < 0 ? "-0.5" : "1.5");
       // Exaggeration: the blend lies beyond the nearer performer, further from the other one
@@ -518,7 +518,7 @@ TEST(Synthesis, StyleGainZeroIsTheBasicMotionOfTheBlendedStopPoses) {
     d.keys = s->keys();
     d.style.assign(static_cast<size_t>(d.frame_count) * d.joint_count, Quat::Identity());
     d.root_style.assign(d.frame_count, Vec3::Zero());
-    ASSERT_EQ(validate_decomposition(d), "");
+    ASSERT_EQ(problem_of(validate_decomposition(d)), "");
     const Difference diff = difference(s->motion(), basic_motion(s->motion(), d));
     EXPECT_LE(diff.angle, 1e-12);
     EXPECT_LE(diff.root, 1e-12);
@@ -703,7 +703,7 @@ TEST(Synthesis, ThreePerformersAreExactAtEveryEndAndBlendInBetween) {
   expect_exact_ends(*r, "three performers");
   const RatioShape shape = shape_of(*r);
   const Motion m = blend(*r, uniform_ratios(shape, 1.0 / 3, 1.0 / 3, 1.0 / 3));
-  EXPECT_EQ(validate_motion(m), "");
+  EXPECT_EQ(problem_of(validate_motion(m)), "");
   for (int k = 0; k < 3; ++k) EXPECT_GT(difference(m, r->performers[k].motion).angle, 0.01);
 }
 
@@ -739,7 +739,7 @@ TEST(Synthesis, RestoresABoundaryOnePerformerDroppedAsAZeroLengthSegment) {
   EXPECT_EQ(c.frames[b * 2 + 1], c.frames[(b - 1) * 2 + 1]);  // zero length for performer 1
   expect_exact_ends(a, "dropped boundary");
   const Motion m = blend(a, 0.5);
-  EXPECT_EQ(validate_motion(m), "");
+  EXPECT_EQ(problem_of(validate_motion(m)), "");
   expect_continuous(a, m, 1.5, "dropped boundary 0.5");
 }
 

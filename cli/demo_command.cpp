@@ -5,6 +5,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/base/file_io.h"
+#include "core/demo/choreography_file.h"
 #include "core/demo/demo.h"
 #include "core/formats/bvh.h"
 
@@ -13,8 +14,10 @@ namespace kosei::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: kosei-cli demo -o DIR [--seed N] [--noise-mm X]\n"
-    "writes DIR/performer-a.bvh, DIR/performer-b.bvh and DIR/demo-truth.json\n";
+    "usage: kosei-cli demo -o DIR [--seed N] [--noise-mm X] [--choreography FILE]\n"
+    "writes DIR/performer-a.bvh, DIR/performer-b.bvh and DIR/demo-truth.json\n"
+    "--choreography: key poses to dance instead of the built-in ones (the format of\n"
+    "assets/demo/choreography.json)\n";
 
 // The generator's ground truth (stop frames per body part and key times) as JSON.
 nlohmann::ordered_json truth_json(const std::array<DemoPerformer, 2>& pair) {
@@ -38,7 +41,7 @@ nlohmann::ordered_json truth_json(const std::array<DemoPerformer, 2>& pair) {
 
 int run_demo(const std::vector<std::string>& raw) {
   std::string error;
-  auto args = parse_args(raw, {{"-o", "--seed", "--noise-mm"}, {}}, error);
+  auto args = parse_args(raw, {{"-o", "--seed", "--noise-mm", "--choreography"}, {}}, error);
   if (!args) return usage_error(error, kUsage);
   auto dir = args->value("-o");
   if (!dir || !args->positional.empty()) return usage_error("demo needs -o DIR", kUsage);
@@ -52,6 +55,11 @@ int run_demo(const std::vector<std::string>& raw) {
     auto v = parse_double(*s);
     if (!v || *v < 0) return usage_error("--noise-mm needs a non-negative number", kUsage);
     options.noise_mm = *v;
+  }
+  if (auto path = args->value("--choreography")) {
+    Result<std::vector<DemoKeyPose>> keys = read_demo_choreography(*path);
+    if (!keys) return fail(keys.error().what());
+    options.choreography = std::move(keys).value();
   }
   std::error_code ec;
   std::filesystem::create_directories(*dir, ec);

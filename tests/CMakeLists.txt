@@ -12,6 +12,7 @@ add_executable(kosei_tests ${KOSEI_CORE_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/suppo
 target_link_libraries(kosei_tests PRIVATE kosei_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(kosei_tests PRIVATE
   KOSEI_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  KOSEI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   KOSEI_CLI_PATH="$<TARGET_FILE:kosei-cli>")
 target_compile_definitions(kosei_tests PRIVATE KOSEI_GLTF_VALIDATOR="${PROJECT_SOURCE_DIR}/tests/tools/validate_gltf.js")
 kosei_warnings(kosei_tests)
@@ -27,6 +28,7 @@ if(KOSEI_BUILD_VIEWER)
   target_link_libraries(kosei_app_tests PRIVATE kosei_app GTest::gtest GTest::gtest_main)
   target_compile_definitions(kosei_app_tests PRIVATE
     KOSEI_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+    KOSEI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     KOSEI_CLI_PATH="$<TARGET_FILE:kosei-cli>")
   kosei_warnings(kosei_app_tests)
   # The editor remembers recent files in $XDG_CONFIG_HOME/kosei: tests keep theirs in the build.

@@ -13,6 +13,7 @@
 //   twist rolls the upper arm about its length, elbow flexes, wrist bends the hand up.
 #pragma once
 
+#include <string_view>
 #include <vector>
 
 namespace kosei {
@@ -45,8 +46,16 @@ struct DemoKeyPose {
 
 // Performer A's key poses in time order: 14 keys over 10 s (a step-touch travelling left, a
 // contraction, a lunge with a punch, a half turn in two steps, a wide plie, a second half turn and
-// a closing pose). Every key moves both arms relative to the previous one.
+// a closing pose). Every key moves both arms relative to the previous one. The poses are data,
+// assets/demo/choreography.json (format: choreography_file.h), embedded into this library at
+// build time and parsed here: the file in assets/ is their one source, and no program (the
+// viewer, kosei-cli, the tests, the Python module, installed or not) has to find it at run time.
+// The embedded file is checked by tests/core/demo/choreography_file_test.cpp; were it ever
+// broken, this reports FILE:LINE on stderr and aborts (a defect of the build, not of input).
 std::vector<DemoKeyPose> demo_choreography();
+
+// The text of assets/demo/choreography.json, embedded at build time.
+std::string_view demo_choreography_json();
 
 // True when the foot stands in the same place with the same heading in both keys.
 bool demo_foot_still(const DemoFootKey& a, const DemoFootKey& b);

@@ -29,7 +29,8 @@ DemoPerformer make_performer(const DemoPerformerSpec& spec, const DemoOptions& o
 std::array<DemoPerformer, 2> generate_demo_pair(const DemoOptions& options) {
   const double fps =
       std::isfinite(options.fps) && options.fps > 0.0 ? options.fps : DemoOptions{}.fps;
-  const auto choreography = demo_choreography();
+  const std::vector<DemoKeyPose> choreography =
+      options.choreography.empty() ? demo_choreography() : options.choreography;
   const DemoPerformerSpec specs[2] = {demo_performer_a(choreography, options.seed, fps),
                                       demo_performer_b(choreography, options.seed, fps)};
   std::array<DemoPerformer, 2> out;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/demo/choreography.h"
 #include "core/model/body_map.h"
 #include "core/model/motion.h"
 
@@ -35,6 +36,9 @@ struct DemoOptions {
   std::uint64_t seed = 20261214;
   double fps = 120.0;
   double noise_mm = 2.0;  // standard deviation of marker-like noise in millimetres (0 = none)
+  // Performer A's key poses (B is derived from them); empty = the built-in demo_choreography().
+  // Otherwise a choreography parse_demo_choreography() accepts (choreography_file.h).
+  std::vector<DemoKeyPose> choreography;
 };
 
 // Generates both performers. Same options, same output, bit for bit. The skeleton has CMU-like

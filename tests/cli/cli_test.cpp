@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "core/formats/bvh.h"
@@ -20,6 +21,11 @@ using testing::quoted;
 
 CliRun cli(const std::string& args) {
   return testing::run_cli(args);
+}
+
+std::string read_whole(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 TEST(Cli, InfoReportsFramesFpsAndBodyMapForSalsa) {
@@ -121,6 +127,25 @@ TEST(Cli, DemoWritesThePairAndItsGroundTruth) {
   ASSERT_EQ(j["performers"].size(), 2u);
   EXPECT_GE(j["performers"][0]["key_times_s"].size(), 10u);
   EXPECT_EQ(j["performers"][0]["stop_frames"]["left_hand"].front(), 0);
+}
+
+// --choreography: the built-in asset danced from a file gives the built-in demo, a malformed
+// file is refused with FILE:LINE and nothing is written.
+TEST(Cli, DemoDancesAChoreographyFileAndRefusesABadOne) {
+  const auto dir = testing::temp_dir("cli-demo-choreography");
+  const std::string asset = std::string(KOSEI_SOURCE_DIR) + "/assets/demo/choreography.json";
+  ASSERT_EQ(cli("demo -o " + quoted(dir / "built-in")).exit_code, 0);
+  CliRun r = cli("demo -o " + quoted(dir / "from-file") + " --choreography " + quoted(asset));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* name : {"performer-a.bvh", "performer-b.bvh", "demo-truth.json"})
+    EXPECT_EQ(read_whole(dir / "built-in" / name), read_whole(dir / "from-file" / name)) << name;
+  const std::string bad = (dir / "bad.json").string();
+  std::ofstream(bad) << "{\n  \"format\": \"kosei-demo-choreography\",\n  \"version\": 1,\n"
+                        "  \"keys\": [1, 2]\n}\n";
+  r = cli("demo -o " + quoted(dir / "bad") + " --choreography " + quoted(bad));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(bad + ":4: '/keys/0' must be an object"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad" / "performer-a.bvh"));
 }
 
 TEST(Cli, AnalyzeWritesTheDocumentedJson) {

@@ -47,7 +47,17 @@ struct Playback {
   float speed = 1.0f;  // playback rate multiplier (> 0)
 };
 
+// Where the fixed panels sit, in ImGui pixels (assets/ui/theme.json "layout"; app/ui/theme.h):
+// the gap around panels, the scene panel's width on the left and the transport bar's height
+// along the bottom.
+struct PanelLayout {
+  float margin = 12.0f;
+  float panel_width = 330.0f;
+  float transport_height = 64.0f;
+};
+
 struct ViewOptions {
+  PanelLayout layout;
   bool show_panel = true;    // the scene panel on the left (Tab toggles)
   bool side_by_side = true;  // each performer in its own lane along X; else overlaid
   bool show_floor = true;

@@ -61,6 +61,9 @@ const char* usage_text() {
          "                      (and the analysis) and before the --frames N frames (default 1);\n"
          "                      a failing command is reported as FILE:LINE: message and makes\n"
          "                      kosei exit 1 after writing the screenshot\n"
+         "  --print-assets      print the assets folder, theme and icon the viewer uses, and\n"
+         "                      exit (looked up in $KOSEI_ASSETS, PREFIX/share/kosei, the\n"
+         "                      source tree)\n"
          "  -h, --help          show this help\n"
          "mouse: left drag orbits, middle or shift+left drag pans, wheel zooms.\n"
          "keys: Space play/pause, Left/Right step one frame, Home go to the start,\n"
@@ -92,7 +95,9 @@ Result<Options> parse_options(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) return option_error(arg + " needs " + what);
       return args[++i];
     };
-    if (arg == "-h" || arg == "--help") {
+    if (arg == "--print-assets") {
+      options.print_assets = true;
+    } else if (arg == "-h" || arg == "--help") {
       options.help = true;
     } else if (arg == "--headless") {
       options.headless = true;
@@ -128,7 +133,7 @@ Result<Options> parse_options(const std::vector<std::string>& args) {
       options.files.push_back(arg);
     }
   }
-  if (options.help) return options;
+  if (options.help || options.print_assets) return options;
   return validate(std::move(options));
 }
 

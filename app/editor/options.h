@@ -22,6 +22,7 @@ struct Options {
   std::string script_file;  // --script: run by the headless viewer after its warm-up frame
   Script script;            // script_file parsed (app/script/script.h)
   bool help = false;
+  bool print_assets = false;  // --print-assets: report the assets folder found and exit
 };
 
 // The usage text printed by --help and after an option error.

@@ -9,6 +9,7 @@
 #include "app/editor/playback.h"
 #include "app/editor/script_runner.h"
 #include "app/editor/time_stats.h"
+#include "app/platform/assets.h"
 #include "app/platform/captures.h"
 #include "app/platform/egl_context.h"
 #include "app/platform/viewer_frame.h"
@@ -118,10 +119,13 @@ int run_headless(const Options& options, AppState& state) {
   Offscreen target;
   if (Status s = target.create(options.width, options.height, kSamples); !s)
     return fail("kosei: " + s.error().what());
+  const ViewerAssets assets = load_viewer_assets(find_viewer_assets());
+  for (const std::string& warning : assets.warnings) std::cerr << warning << "\n";
+  state.view.layout = assets.theme.layout;
   ViewerResources resources;
   if (Status s = resources.scene.init(); !s) return fail("kosei: " + s.error().what());
   UiContext ui;
-  if (Status s = ui.init(nullptr); !s) return fail(s.error().what());
+  if (Status s = ui.init(nullptr, assets.theme.font); !s) return fail(s.error().what());
 
   HeadlessHost host(resources, ui, target);
   bool script_ok = true;

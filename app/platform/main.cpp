@@ -7,6 +7,7 @@
 #include "app/editor/file_window.h"
 #include "app/editor/options.h"
 #include "app/editor/performers.h"
+#include "app/platform/assets.h"
 #include "app/platform/headless.h"
 #include "app/platform/viewer_app.h"
 
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
     std::cout << kosei::usage_text();
     return 0;
   }
+  if (options->print_assets) return kosei::print_viewer_assets(std::cout, std::cerr);
   kosei::AppState state;
   kosei::load_scene(state, *options);
   // Files opened from the command line join the recent list (not in headless runs: those are

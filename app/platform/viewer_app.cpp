@@ -12,8 +12,10 @@
 #include "app/editor/autosave.h"
 #include "app/editor/file_window.h"
 #include "app/editor/playback.h"
+#include "app/platform/assets.h"
 #include "app/platform/captures.h"
 #include "app/platform/viewer_frame.h"
+#include "app/platform/window_icon.h"
 #include "app/ui/ui.h"
 #include "render/image_png.h"
 #include "render/offscreen.h"
@@ -65,6 +67,19 @@ void on_drop(GLFWwindow* window, int count, const char** paths) {
   for (int i = 0; i < count; ++i) dropped->emplace_back(paths[i]);
 }
 
+// The window icon from the assets folder; without one (or with a bad file) the window keeps the
+// desktop's default icon and a warning says why.
+void set_window_icon(GLFWwindow* window, const std::string& path) {
+  if (path.empty()) return;
+  Result<IconImage> icon = load_icon_png(path);
+  if (!icon) {
+    std::cerr << "kosei: warning: " << icon.error().what() << " (no window icon)\n";
+    return;
+  }
+  GLFWimage image{icon->width, icon->height, icon->rgba.data()};
+  glfwSetWindowIcon(window, 1, &image);
+}
+
 Status write_screenshot(const std::string& path, int width, int height) {
   const std::vector<std::uint8_t> pixels = read_pixels_rgba(0, width, height);
   return write_png(path, width, height, pixels);
@@ -74,14 +89,18 @@ Status write_screenshot(const std::string& path, int width, int height) {
 
 int run_viewer(const Options& options, AppState& state) {
   std::vector<std::string> dropped;  // outlives the window and its drop callback
+  const ViewerAssets assets = load_viewer_assets(find_viewer_assets());
+  for (const std::string& warning : assets.warnings) std::cerr << warning << "\n";
+  state.view.layout = assets.theme.layout;
   GlfwWindow w;
   if (Status s = open_window(w, options.width, options.height); !s) return fail(s.error().what());
+  set_window_icon(w.window, assets.icon);
   glfwSetWindowUserPointer(w.window, &dropped);
   glfwSetDropCallback(w.window, on_drop);
   ViewerResources resources;
   if (Status s = resources.scene.init(); !s) return fail("kosei: " + s.error().what());
   UiContext ui;
-  if (Status s = ui.init(w.window); !s) return fail(s.error().what());
+  if (Status s = ui.init(w.window, assets.theme.font); !s) return fail(s.error().what());
   for (const std::string& e : state.errors) std::cerr << "kosei: error: " << e << "\n";
 
   // Unsaved work survives a crash: the session is autosaved while the window is open, and a

@@ -19,8 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr float kMargin = 12.0f;
-constexpr float kTransportReserve = 64.0f + 2.0f * kMargin;  // the transport bar along the bottom
 constexpr int kRecentRowsShown = 4;  // rows of the recent list before it scrolls
 
 struct FormatChoice {
@@ -335,9 +333,11 @@ void draw_file_window(AppState& state, FileWindowState& files) {
   ensure_recent_loaded(files);
   // Centred above the transport bar, which it leaves uncovered when the display is tall enough.
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const float free_height = display.y - kTransportReserve - kMargin;
-  const ImVec2 most(std::max(360.0f, display.x - 2.0f * kMargin), std::max(320.0f, free_height));
-  ImGui::SetNextWindowPos(ImVec2(0.5f * display.x, kMargin + 0.5f * std::max(320.0f, free_height)),
+  const PanelLayout& l = state.view.layout;
+  const float transport_reserve = l.transport_height + 2.0f * l.margin;  // the transport bar
+  const float free_height = display.y - transport_reserve - l.margin;
+  const ImVec2 most(std::max(360.0f, display.x - 2.0f * l.margin), std::max(320.0f, free_height));
+  ImGui::SetNextWindowPos(ImVec2(0.5f * display.x, l.margin + 0.5f * std::max(320.0f, free_height)),
                           ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowSize(ImVec2(std::min(660.0f, most.x), std::min(620.0f, most.y)),
                            ImGuiCond_Appearing);

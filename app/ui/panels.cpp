@@ -23,10 +23,6 @@ namespace kosei {
 
 namespace {
 
-constexpr float kPanelWidth = 330.0f;
-constexpr float kTransportHeight = 64.0f;
-constexpr float kMargin = 12.0f;
-
 using palette::colour_u32;
 using palette::dim_text;
 
@@ -174,11 +170,12 @@ void view_section(AppState& state) {
 }
 
 void scene_panel(AppState& state) {
-  ImGui::SetNextWindowPos(ImVec2(kMargin, kMargin), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, 0.0f), ImGuiCond_Always);
+  const PanelLayout& l = state.view.layout;
+  ImGui::SetNextWindowPos(ImVec2(l.margin, l.margin), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(l.panel_width, 0.0f), ImGuiCond_Always);
   ImGui::SetNextWindowSizeConstraints(
-      ImVec2(kPanelWidth, 0.0f),
-      ImVec2(kPanelWidth, ImGui::GetIO().DisplaySize.y - kTransportHeight - 3.0f * kMargin));
+      ImVec2(l.panel_width, 0.0f),
+      ImVec2(l.panel_width, ImGui::GetIO().DisplaySize.y - l.transport_height - 3.0f * l.margin));
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
                                  ImGuiWindowFlags_AlwaysAutoResize;
@@ -303,9 +300,11 @@ void contact_bars(const AppState& state, ImVec2 lo, ImVec2 hi, double duration) 
 
 void transport_bar(AppState& state, const PlaybackTimeline& timeline) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(kMargin, display.y - kTransportHeight - kMargin),
+  const PanelLayout& l = state.view.layout;
+  ImGui::SetNextWindowPos(ImVec2(l.margin, display.y - l.transport_height - l.margin),
                           ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(display.x - 2.0f * kMargin, kTransportHeight), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(display.x - 2.0f * l.margin, l.transport_height),
+                           ImGuiCond_Always);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
                                  ImGuiWindowFlags_NoScrollbar;
@@ -313,7 +312,7 @@ void transport_bar(AppState& state, const PlaybackTimeline& timeline) {
     ImGui::End();
     return;
   }
-  ImGui::SetCursorPosY(0.5f * (kTransportHeight - ImGui::GetFrameHeight()));
+  ImGui::SetCursorPosY(0.5f * (l.transport_height - ImGui::GetFrameHeight()));
   transport_buttons(state, timeline);
   ImGui::SameLine();
   Playback& playback = state.playback;
@@ -354,20 +353,22 @@ void draw_labels(const std::vector<Label>& labels, const CameraView& view) {
 // transport bar.
 void graph_window(AppState& state) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const float left = state.view.show_panel ? kPanelWidth + 2.0f * kMargin : kMargin;
+  const PanelLayout& l = state.view.layout;
+  const float left = state.view.show_panel ? l.panel_width + 2.0f * l.margin : l.margin;
   const float height = graph_panel_height(display.y);
-  const float top = display.y - kTransportHeight - 2.0f * kMargin - height;
-  draw_graph_panel(state, left, top, std::max(200.0f, display.x - left - kMargin), height);
+  const float top = display.y - l.transport_height - 2.0f * l.margin - height;
+  draw_graph_panel(state, left, top, std::max(200.0f, display.x - left - l.margin), height);
 }
 
 // The blend panel along the right edge, from the top to above the graphs (or the transport bar).
 void blend_window(AppState& state) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   const float width = blend_panel_width(display.x);
-  float bottom = display.y - kTransportHeight - 2.0f * kMargin;
-  if (state.view.show_graphs) bottom -= graph_panel_height(display.y) + kMargin;
-  draw_blend_panel(state, display.x - width - kMargin, kMargin, width,
-                   std::max(120.0f, bottom - kMargin));
+  const PanelLayout& l = state.view.layout;
+  float bottom = display.y - l.transport_height - 2.0f * l.margin;
+  if (state.view.show_graphs) bottom -= graph_panel_height(display.y) + l.margin;
+  draw_blend_panel(state, display.x - width - l.margin, l.margin, width,
+                   std::max(120.0f, bottom - l.margin));
 }
 
 }  // namespace
@@ -375,15 +376,16 @@ void blend_window(AppState& state) {
 ScreenRegion free_view_region(const ViewOptions& view, int width, int height) {
   const float w = static_cast<float>(std::max(width, 1));
   const float h = static_cast<float>(std::max(height, 1));
-  const float left = view.show_panel ? std::min(kPanelWidth + 2.0f * kMargin, 0.5f * w) : 0.0f;
-  float bottom = std::min(kTransportHeight + 2.0f * kMargin, 0.4f * h);
-  if (view.show_graphs) bottom = std::min(bottom + graph_panel_height(h) + kMargin, 0.75f * h);
+  const PanelLayout& l = view.layout;
+  const float left = view.show_panel ? std::min(l.panel_width + 2.0f * l.margin, 0.5f * w) : 0.0f;
+  float bottom = std::min(l.transport_height + 2.0f * l.margin, 0.4f * h);
+  if (view.show_graphs) bottom = std::min(bottom + graph_panel_height(h) + l.margin, 0.75f * h);
   ScreenRegion region;
   region.lo = {2.0f * left / w - 1.0f, 2.0f * bottom / h - 1.0f};
   region.hi = {1.0f, 1.0f};
   if (view.show_blend_panel)  // on a narrow window the view keeps half of what is left
     region.hi.x = std::max(0.5f * (region.lo.x + 1.0f),
-                           1.0f - 2.0f * (blend_panel_width(w) + 2.0f * kMargin) / w);
+                           1.0f - 2.0f * (blend_panel_width(w) + 2.0f * l.margin) / w);
   return region;
 }
 

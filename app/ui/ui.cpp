@@ -62,13 +62,13 @@ void apply_theme() {
   c[ImGuiCol_PlotHistogram] = accent;
 }
 
-// DejaVu Sans when the system has it (Debian's fonts-dejavu-core), otherwise ImGui's built-in
-// font: the viewer never depends on a file being present.
-void load_font() {
+// The theme's font when its file exists (assets/ui/theme.json names Debian's fonts-dejavu-core
+// DejaVu Sans), otherwise ImGui's built-in font: the viewer never depends on a file being present.
+void load_font(const UiFont& font) {
   ImGuiIO& io = ImGui::GetIO();
-  const char* path = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   std::error_code ec;
-  if (std::filesystem::exists(path, ec) && io.Fonts->AddFontFromFileTTF(path, 15.0f) != nullptr)
+  if (!font.file.empty() && std::filesystem::is_regular_file(font.file, ec) &&
+      io.Fonts->AddFontFromFileTTF(font.file.c_str(), font.size) != nullptr)
     return;
   io.Fonts->AddFontDefault();
 }
@@ -82,14 +82,14 @@ UiContext::~UiContext() {
   ImGui::DestroyContext();
 }
 
-Status UiContext::init(GLFWwindow* window) {
+Status UiContext::init(GLFWwindow* window, const UiFont& font) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   created_ = true;
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // no imgui.ini next to wherever the viewer was started
   apply_theme();
-  load_font();
+  load_font(font);
   if (window != nullptr) {
     if (!ImGui_ImplGlfw_InitForOpenGL(window, true))
       return Error{"", 0, "kosei: cannot initialise the ImGui GLFW backend"};

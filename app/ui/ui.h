@@ -5,6 +5,7 @@
 #pragma once
 
 #include "app/scene/camera_control.h"
+#include "app/ui/theme.h"
 #include "core/base/result.h"
 
 struct GLFWwindow;
@@ -19,8 +20,9 @@ class UiContext {
   ~UiContext();
 
   // Creates the context and initialises the backends; a GL 3.3 core context must be current.
-  // `window` == nullptr selects headless mode (no platform backend, no input).
-  Status init(GLFWwindow* window);
+  // `window` == nullptr selects headless mode (no platform backend, no input). `font` is the
+  // theme's (theme.h); a font file that cannot be loaded gives ImGui's built-in font.
+  Status init(GLFWwindow* window, const UiFont& font);
   // Starts a frame in a window (sizes, time and input from GLFW).
   void begin_window_frame();
   // Starts a headless frame of `width` x `height` pixels lasting `seconds`.

@@ -36,3 +36,10 @@ endforeach()
 add_executable(kosei platform/main.cpp)
 target_link_libraries(kosei PRIVATE kosei_app)
 kosei_warnings(kosei)
+
+# `cmake --install build [--prefix P] [--component viewer]`: P/bin/kosei and its assets in
+# P/share/kosei (the icon, the theme, and the demo's choreography for reference and for
+# `kosei-cli demo --choreography`). The paths are the ones app/platform/assets.h looks for next to
+# the executable; the demo's choreography and the theme are also embedded in the binary.
+install(TARGETS kosei RUNTIME DESTINATION bin COMPONENT viewer)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/ DESTINATION share/kosei COMPONENT viewer)

@@ -63,3 +63,12 @@ if(KOSEI_XVFB_RUN)
   set_tests_properties(viewer_window_screenshot PROPERTIES TIMEOUT 300
                        ENVIRONMENT "${KOSEI_GL_TEST_ENV}")
 endif()
+
+# `cmake --install` of the viewer into a temporary prefix: its assets are installed and the
+# installed viewer finds them there (not in the source tree), and a broken theme in a
+# KOSEI_ASSETS folder is a warning with FILE:LINE while the viewer still renders.
+add_test(NAME viewer_install
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DPNG_CHECK=$<TARGET_FILE:png_check> -DOUT_DIR=${KOSEI_VIEWER_TEST_DIR}/install
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(viewer_install PROPERTIES TIMEOUT 300 ENVIRONMENT "${KOSEI_GL_TEST_ENV}")

@@ -1,5 +1,5 @@
 // Ground contact markers: a ring with a faint fill lying on the floor (y = 0) under each planted
-// foot, in the figure's colour. Drawn alpha-blended and depth-tested (a foot standing on its
+// foot, in the actor's colour. Drawn alpha-blended and depth-tested (a foot standing on its
 // marker hides it), without depth writes, pulled towards the camera by a polygon offset so the
 // ring never z-fights with the floor.
 #pragma once

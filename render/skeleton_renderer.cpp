@@ -86,7 +86,7 @@ void append_shadow(std::vector<MeshInstance>& out, glm::vec3 a, glm::vec3 b, flo
                  {0, 0, 0, strength * fade * fade}});
 }
 
-// A wide, faint ellipse under the whole body: the ambient occlusion of a figure standing on the
+// A wide, faint ellipse under the whole body: the ambient occlusion of an actor standing on the
 // floor, which grounds it even when its limbs are in the air.
 void append_body_shadow(std::vector<MeshInstance>& out, const SkeletonPose& pose, float strength) {
   if (pose.joints.empty()) return;

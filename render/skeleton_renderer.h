@@ -66,11 +66,11 @@ class SkeletonRenderer {
   // come first. Translucent poses follow, farthest first, each as one clean layer: a depth-only
   // pre-pass of the pose, then its colour alpha-blended (colour * opacity over what is behind)
   // where it is the front-most surface, so its own bones never show through each other while
-  // the opaque figures behind or inside it stay visible. Ghosts are tinted 30% towards white and
+  // the opaque actors behind or inside it stay visible. Ghosts are tinted 30% towards white and
   // get a stronger, glowing rim light and more opaque silhouettes (a fresnel term). A pose's
   // contact shadow is scaled by its opacity; poses with opacity <= 0 are not drawn at all.
   // Afterwards the depth buffer holds the front surface of the ghosts too, so lines drawn later
-  // are hidden behind a ghost as behind a solid figure.
+  // are hidden behind a ghost as behind a solid actor.
   void draw(std::span<const SkeletonPose> poses, const CameraView& view,
             const SkeletonLighting& lighting = {});
 

@@ -63,16 +63,16 @@ struct ViewOptions {
   bool show_floor = true;
   bool show_shadows = true;
   bool show_trails = true;
-  bool show_contacts = true;  // markers under planted feet (figure_contacts.h)
+  bool show_contacts = true;  // markers under planted feet (actor_contacts.h)
   bool show_labels = true;
   bool show_graphs = true;       // the analysis graphs along the bottom (G toggles)
   bool follow = false;           // the camera target moves with the performers (long walks)
-  bool show_blend = true;        // the blend as a figure of its own (when an analysis is adopted)
+  bool show_blend = true;        // the blend as an actor of its own (when an analysis is adopted)
   bool show_ghost = false;       // the blend's basic motion, translucent, over the blend (figure 9)
   bool show_blend_panel = true;  // the blend sliders on the right (B toggles)
   bool show_files = false;       // the file window (Ctrl+O)
   bool show_help = false;        // the shortcuts window (F1)
-  // The originals follow the blend through the alignment (the blend's clock); else every figure
+  // The originals follow the blend through the alignment (the blend's clock); else every actor
   // plays its own frames at its own rate.
   bool aligned = true;
   float trail_seconds = 0.8f;
@@ -166,11 +166,11 @@ struct AppState {
   AnalysisView analysis;
   BlendEditor blend;
   BlendEditView blend_view;
-  // The blend and its basic motion as figures (figures.h keeps them in step with `blend`).
-  Performer blend_figure;
-  Performer ghost_figure;
-  long blend_figure_revision = -1;  // the blend revision the figures show
-  FileWindowState files;            // the file window's folder, selection and recent list
+  // The blend and its basic motion as actors (actors.h keeps them in step with `blend`).
+  Performer blend_actor;
+  Performer ghost_actor;
+  long blend_actor_revision = -1;  // the blend revision the actors show
+  FileWindowState files;           // the file window's folder, selection and recent list
   FrameStats stats;
 };
 

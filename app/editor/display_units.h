@@ -1,5 +1,5 @@
 // Units for display. Motion files carry no unit (core/base/length_unit.h guesses it from the
-// figure's size); the viewer shows everyone in metres so that performers from different files
+// actor's size); the viewer shows everyone in metres so that performers from different files
 // appear at comparable sizes. The viewer's names for the core's unit table and guess.
 #pragma once
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/editor/figures.h"
+#include "app/editor/actors.h"
 
 namespace kosei {
 
@@ -32,8 +32,8 @@ PlaybackTimeline make_timeline(const std::vector<Performer>& performers) {
 }
 
 PlaybackTimeline make_timeline(const AppState& state) {
-  if (playing_aligned(state)) return timeline_of({&state.blend_figure});
-  return timeline_of(figures(state));
+  if (playing_aligned(state)) return timeline_of({&state.blend_actor});
+  return timeline_of(actors(state));
 }
 
 namespace {

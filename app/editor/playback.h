@@ -15,8 +15,8 @@ struct PlaybackTimeline {
   int frame_count = 1;  // steps from 0 to duration inclusive
 };
 PlaybackTimeline make_timeline(const std::vector<Performer>& performers);
-// The timeline of what the view shows: the blend's when playing aligned (figures.h), else that
-// of every figure (performers and the blend).
+// The timeline of what the view shows: the blend's when playing aligned (actors.h), else that
+// of every actor (performers and the blend).
 PlaybackTimeline make_timeline(const AppState& state);
 
 // Advances playback by `seconds` of wall time (times the speed) when playing. At the end, wraps

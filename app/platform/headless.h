@@ -3,7 +3,7 @@
 // rendered frame, and writes the last frame as a PNG. After the first (warm-up) frame it waits for
 // the analysis of the loaded performers, so every measured frame and the screenshot show its
 // graphs; then it runs the --script (app/script/script.h), then renders the --frames frames. Used
-// by the tests, for figures and for frame-time measurements.
+// by the tests, for paper figures and for frame-time measurements.
 #pragma once
 
 #include "app/editor/app_state.h"

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
+#include "app/editor/actors.h"
 #include "app/editor/app_commands.h"
-#include "app/editor/figures.h"
 #include "app/editor/performers.h"
 #include "app/editor/playback.h"
 #include "app/scene/layout.h"
@@ -12,7 +12,7 @@
 namespace kosei {
 
 void apply_requests(AppState& state, int width, int height) {
-  sync_blend_figures(state);
+  sync_blend_actors(state);
   Requests& r = state.requests;
   if (r.remirror) {
     for (Performer& p : state.performers) apply_mirroring(p);
@@ -41,7 +41,7 @@ void render_viewer_frame(AppState& state, ViewerResources& resources, int width,
   // A slider moved in this UI pass: show the new blend in this very frame, not the next (the
   // labels, already laid out, follow one frame later).
   if (state.blend.revision() != revision) {
-    sync_blend_figures(state);
+    sync_blend_actors(state);
     build_scene_frame(state, resources.scratch, resources.frame);
   }
   glViewport(0, 0, width, height);

@@ -21,7 +21,7 @@ struct ViewerResources {
   AnalysisRunner analysis;
 };
 
-// Brings the blend figures up to date (figures.h), then applies pending Requests' flags:
+// Brings the blend actors up to date (actors.h), then applies pending Requests' flags:
 // re-mirrors, re-lays out and frames the camera as asked (for a viewport of `width` x `height`
 // pixels), then clears them.
 void apply_requests(AppState& state, int width, int height);

@@ -1,8 +1,8 @@
-# kosei_app_scene: the 3D view: where figures stand, camera gestures, contact markers, drawing a
+# kosei_app_scene: the 3D view: where actors stand, camera gestures, contact markers, drawing a
 # frame with render/. No ImGui.
 kosei_app_layer(scene
   SOURCES
-    camera_control.cpp figure_contacts.cpp frame.cpp layout.cpp view.cpp
+    camera_control.cpp actor_contacts.cpp frame.cpp layout.cpp view.cpp
   HEADERS
-    camera_control.h figure_contacts.h frame.h layout.h view.h
+    camera_control.h actor_contacts.h frame.h layout.h view.h
   PUBLIC kosei_app_editor kosei_render)

@@ -27,7 +27,7 @@ void frame_all(AppState& state, float aspect, const ScreenRegion& region) {
   camera.pitch = 0.24f;
   Box box = scene_box(state);
   const Box now = current_box(state);
-  state.view.follow = !now.empty() && any_figure_travels(state);
+  state.view.follow = !now.empty() && any_actor_travels(state);
   if (state.view.follow) {
     box = now;
     box.lo -= glm::vec3(kFollowMargin, 0.0f, kFollowMargin);

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
-#include "app/editor/figures.h"
+#include "app/editor/actors.h"
 #include "app/editor/playback.h"
-#include "app/scene/figure_contacts.h"
+#include "app/scene/actor_contacts.h"
 #include "app/scene/layout.h"
 
 namespace kosei {
@@ -16,7 +16,7 @@ constexpr float kThicknessPerHeight = 0.022f;
 constexpr float kLabelClearance = 0.16f;  // metres above the top of the head
 constexpr int kMaxTrailPoints = 64;
 constexpr float kGhostOpacity = 0.35f;
-constexpr float kLabelStack = 0.22f;        // metres between stacked labels of overlaid figures
+constexpr float kLabelStack = 0.22f;        // metres between stacked labels of overlaid actors
 constexpr float kMarkerPerHeight = 0.075f;  // contact marker radius as a fraction of height
 constexpr float kMarkerLift = 0.004f;       // metres above the floor
 
@@ -46,7 +46,7 @@ void append_trails(const Performer& p, int frame, const ViewOptions& view,
 
 namespace {
 
-SkeletonStyle figure_style(const Performer& p, const ViewOptions& view) {
+SkeletonStyle actor_style(const Performer& p, const ViewOptions& view) {
   const float height_m = static_cast<float>(p.height * p.unit.metres_per_unit);
   SkeletonStyle style;
   style.colour = p.colour;
@@ -55,7 +55,7 @@ SkeletonStyle figure_style(const Performer& p, const ViewOptions& view) {
   return style;
 }
 
-// The label above the pose's top; `lift` metres higher (overlaid figures stack their labels).
+// The label above the pose's top; `lift` metres higher (overlaid actors stack their labels).
 void add_label(const SkeletonPose& pose, const Performer& p, float lift, std::vector<Label>& out) {
   if (pose.joints.empty()) return;
   glm::vec3 top(0.0f, -1e30f, 0.0f);
@@ -70,19 +70,19 @@ void add_label(const SkeletonPose& pose, const Performer& p, float lift, std::ve
 
 // The blend's basic motion at the blend's frame and placement, translucent.
 void add_ghost(const AppState& state, int frame, std::vector<Transform>& scratch, SceneFrame& out) {
-  const Performer& ghost = state.ghost_figure;
+  const Performer& ghost = state.ghost_actor;
   if (ghost.motion.frame_count < 1) return;
   world_transforms(ghost.motion, std::min(frame, ghost.motion.frame_count - 1), scratch);
-  SkeletonStyle style = figure_style(ghost, state.view);
+  SkeletonStyle style = actor_style(ghost, state.view);
   style.opacity = kGhostOpacity;
   out.poses.push_back(
-      make_skeleton_pose(ghost.motion.skeleton, scratch, placement(state.blend_figure), style));
+      make_skeleton_pose(ghost.motion.skeleton, scratch, placement(state.blend_actor), style));
 }
 
 // Markers under the planted feet of `p`, posed by `world` at its shown frame.
 void add_contact_markers(const AppState& state, const Performer& p,
                          std::span<const Transform> world, std::vector<ContactMarker>& out) {
-  const GroundContacts* contacts = figure_contacts(state, p);
+  const GroundContacts* contacts = actor_contacts(state, p);
   const int frame = contact_frame_now(state, p);
   if (contacts == nullptr || frame < 0) return;
   const float radius =
@@ -103,19 +103,18 @@ void build_scene_frame(const AppState& state, std::vector<Transform>& scratch, S
   out.labels.clear();
   out.contacts.clear();
   int drawn = 0;
-  for (const Performer* figure : figures(state)) {
-    const Performer& p = *figure;
+  for (const Performer* actor : actors(state)) {
+    const Performer& p = *actor;
     if (!p.visible || p.motion.frame_count < 1) continue;
     const int frame = shown_frame(state, p);
     if (state.view.show_trails) append_trails(p, frame, state.view, scratch, out.trails);
     world_transforms(p.motion, frame, scratch);
     out.poses.push_back(
-        make_skeleton_pose(p.motion.skeleton, scratch, placement(p), figure_style(p, state.view)));
+        make_skeleton_pose(p.motion.skeleton, scratch, placement(p), actor_style(p, state.view)));
     if (state.view.show_contacts) add_contact_markers(state, p, scratch, out.contacts);
     const float lift = state.view.side_by_side ? 0.0f : kLabelStack * static_cast<float>(drawn++);
     add_label(out.poses.back(), p, lift, out.labels);
-    if (figure == &state.blend_figure && state.view.show_ghost)
-      add_ghost(state, frame, scratch, out);
+    if (actor == &state.blend_actor && state.view.show_ghost) add_ghost(state, frame, scratch, out);
   }
 }
 

@@ -24,7 +24,7 @@ struct SceneFrame {
   std::vector<Polyline> trails;
   std::vector<Label> labels;
   // ViewOptions::show_contacts: one marker on the floor under every planted foot of a shown
-  // figure (figure_contacts.h), in the figure's colour.
+  // actor (actor_contacts.h), in the actor's colour.
   std::vector<ContactMarker> contacts;
 };
 

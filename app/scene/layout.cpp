@@ -4,7 +4,7 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "app/editor/figures.h"
+#include "app/editor/actors.h"
 #include "app/editor/playback.h"
 #include "render/skeleton_renderer.h"
 
@@ -49,7 +49,7 @@ float travel_yaw(const Performer& p, std::vector<Transform>& scratch) {
   return -std::atan2(travel.x, travel.z);
 }
 
-// The box a figure occupies in its lane (its sweep, or its first pose when it travels, then turned
+// The box an actor occupies in its lane (its sweep, or its first pose when it travels, then turned
 // to travel towards +Z), setting its yaw.
 Box lane_box(Performer& p, std::vector<Transform>& scratch) {
   p.yaw = 0.0f;
@@ -83,7 +83,7 @@ void layout_side_by_side(const std::vector<Performer*>& shown) {
   }
 }
 
-// Every figure in the same place: each centred on the origin as it would be in its lane.
+// Every actor in the same place: each centred on the origin as it would be in its lane.
 void layout_overlaid(const std::vector<Performer*>& shown) {
   std::vector<Transform> scratch;
   for (Performer* p : shown) {
@@ -98,8 +98,8 @@ bool travels(const Box& sweep) {
   return !sweep.empty() && std::max(sweep.hi.x - sweep.lo.x, sweep.hi.z - sweep.lo.z) > kTravelling;
 }
 
-bool any_figure_travels(const AppState& state) {
-  for (const Performer* p : figures(state))
+bool any_actor_travels(const AppState& state) {
+  for (const Performer* p : actors(state))
     if (p->visible && travels(performer_sweep(*p))) return true;
   return false;
 }
@@ -132,7 +132,7 @@ Box performer_sweep(const Performer& performer) {
 }
 
 void layout_performers(AppState& state) {
-  const std::vector<Performer*> shown = figures(state);
+  const std::vector<Performer*> shown = actors(state);
   if (state.view.side_by_side)
     layout_side_by_side(shown);
   else
@@ -141,8 +141,8 @@ void layout_performers(AppState& state) {
 
 Box scene_box(const AppState& state) {
   Box box;
-  for (const Performer* figure : figures(state)) {
-    const Performer& p = *figure;
+  for (const Performer* actor : actors(state)) {
+    const Performer& p = *actor;
     if (!p.visible) continue;
     const Box sweep = performer_sweep(p);
     if (sweep.empty()) continue;
@@ -155,8 +155,8 @@ Box scene_box(const AppState& state) {
 Box current_box(const AppState& state) {
   Box box;
   std::vector<Transform> scratch;
-  for (const Performer* figure : figures(state)) {
-    const Performer& p = *figure;
+  for (const Performer* actor : actors(state)) {
+    const Performer& p = *actor;
     if (!p.visible || p.motion.frame_count < 1) continue;
     add_pose(box, p, shown_frame(state, p), placement(p), scratch);
   }
@@ -167,8 +167,8 @@ glm::vec3 performers_centre(const AppState& state) {
   glm::vec3 sum(0.0f);
   int count = 0;
   std::vector<Transform> scratch;
-  for (const Performer* figure : figures(state)) {
-    const Performer& p = *figure;
+  for (const Performer* actor : actors(state)) {
+    const Performer& p = *actor;
     if (!p.visible || p.motion.frame_count < 1) continue;
     const Box box = pose_box(p, shown_frame(state, p), placement(p), scratch);
     if (box.empty()) continue;

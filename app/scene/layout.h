@@ -23,8 +23,8 @@ struct Box {
 // 5 m horizontally.
 bool travels(const Box& sweep);
 
-// True when some visible figure travels (its own sweep, not the lanes side by side).
-bool any_figure_travels(const AppState& state);
+// True when some visible actor travels (its own sweep, not the lanes side by side).
+bool any_actor_travels(const AppState& state);
 
 // The file-to-display transform of `performer`: scale to metres, turn by its yaw, move by its
 // offset (or by `offset` in the second form, e.g. zero to get the unplaced sweep).
@@ -37,20 +37,20 @@ glm::vec3 to_display(const Performer& performer, const Vec3& p);
 // display space with its yaw but without the lane offset.
 Box performer_sweep(const Performer& performer);
 
-// Sets every figure's yaw and offset (figures.h: the performers and the blend). A figure that
+// Sets every actor's yaw and offset (actors.h: the performers and the blend). An actor that
 // travels is turned to travel towards +Z (towards the default camera) and centred on its first
 // pose, so that walkers start side by side and walk the same way; others are centred on their
 // sweep. Side by side: lanes are packed left to right along X with a gap and centred on the
-// origin, Z centred on 0. Overlaid: every figure centred on the origin.
+// origin, Z centred on 0. Overlaid: every actor centred on the origin.
 void layout_performers(AppState& state);
 
-// The box of every visible figure over its whole motion, lane offsets included.
+// The box of every visible actor over its whole motion, lane offsets included.
 Box scene_box(const AppState& state);
 
-// The box of every visible figure's drawn bones at the current playback time.
+// The box of every visible actor's drawn bones at the current playback time.
 Box current_box(const AppState& state);
 
-// The mean of the visible figures' pose centres (the middle of each one's drawn bones) at the
+// The mean of the visible actors' pose centres (the middle of each one's drawn bones) at the
 // current playback time; the origin when none is visible.
 glm::vec3 performers_centre(const AppState& state);
 

@@ -34,13 +34,13 @@
 //   speed X                      playback rate, 0.05 <= X <= 4
 //   view side_by_side|overlay    performers in lanes or overlaid
 //   ghost|blend|aligned|graphs|panel|sliders|follow|help|files|contacts on|off  the blend's
-//                                ghost, the blend figure, the originals following the blend's
+//                                ghost, the blend actor, the originals following the blend's
 //                                clock, the analysis graphs, the scene panel, the blend sliders'
-//                                panel, the camera following the figures, the help window, the
+//                                panel, the camera following the actors, the help window, the
 //                                file window, the ground contacts (floor markers, timeline bars)
 //   contact_cleanup on|off       the blend's foot clean-up (on by default): the blend shown and
 //                                exported has its feet pinned during ground contacts
-//   frame_all                    fit the camera to the figures in the view the panels leave (it
+//   frame_all                    fit the camera to the actors in the view the panels leave (it
 //                                turns follow on when they travel), at the next frame
 //   render N                     render N frames, playback advancing one frame each
 //   screenshot FILE              the current frame as PNG

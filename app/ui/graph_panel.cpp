@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <string>
 
-#include "app/editor/figures.h"
+#include "app/editor/actors.h"
 #include "app/ui/analysis_options.h"
 #include "app/ui/palette.h"
 #include "app/ui/plot_axes.h"
@@ -33,7 +33,7 @@ struct Cursor {
   std::vector<int> frames;  // every performer's aligned frame at `step`
 };
 
-// `reference_frame`: the reference's frame at the playback time (figures.h reference_frame_now).
+// `reference_frame`: the reference's frame at the playback time (actors.h reference_frame_now).
 Cursor playback_cursor(const Analysis& a, double reference_frame) {
   Cursor c;
   const int ref_frames = a.performers[static_cast<size_t>(a.reference)].motion.frame_count;

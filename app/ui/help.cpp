@@ -12,7 +12,7 @@ const std::vector<HelpEntry>& help_entries() {
       {"Playback", "Left / Right", "step one frame back / forward (hold to repeat)"},
       {"Playback", "Home", "back to the start (paused)"},
       {"Playback", "drag the time bar",
-       "scrub; ticks mark each figure's segments, bars its planted feet (upper left, lower "
+       "scrub; ticks mark each dancer's segments, bars its planted feet (upper left, lower "
        "right)"},
       {"View", "Tab", "show / hide the scene panel"},
       {"View", "G", "show / hide the analysis graphs"},

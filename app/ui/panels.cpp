@@ -9,8 +9,8 @@
 #include <string>
 #include <string_view>
 
-#include "app/editor/figures.h"
-#include "app/scene/figure_contacts.h"
+#include "app/editor/actors.h"
+#include "app/scene/actor_contacts.h"
 #include "app/ui/blend.h"
 #include "app/ui/files.h"
 #include "app/ui/graph_panel.h"
@@ -142,7 +142,7 @@ void view_section(AppState& state) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the analysis graphs along the bottom (G)");
   ImGui::SameLine(150.0f);
   if (ImGui::Checkbox("blend", &view.show_blend)) state.requests.relayout = true;
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the blend as a figure of its own");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the blend as a dancer of its own");
   ImGui::Checkbox("ghost", &view.show_ghost);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("the blend's basic motion (no style), translucent over the blend");
@@ -240,15 +240,15 @@ void transport_buttons(AppState& state, const PlaybackTimeline& timeline) {
   playback.speed = std::clamp(playback.speed, 0.05f, 4.0f);
 }
 
-// Every figure's segment boundaries (figures.h boundary_times) as small ticks in its colour on
-// the time slider whose frame is lo..hi (figure i in the i-th horizontal band), placed where the
+// Every actor's segment boundaries (actors.h boundary_times) as small ticks in its colour on
+// the time slider whose frame is lo..hi (actor i in the i-th horizontal band), placed where the
 // slider's grab centre sits at that time (ImGui's slider keeps the grab 2 px plus half its width
 // inside).
 void segment_ticks(const AppState& state, ImVec2 lo, ImVec2 hi, double duration) {
   if (!state.analysis.result || duration <= 0.0) return;
   const float inset = 2.0f + 0.5f * ImGui::GetStyle().GrabMinSize;
   const float x0 = lo.x + inset, x1 = hi.x - inset;
-  const std::vector<const Performer*> shown = figures(state);
+  const std::vector<const Performer*> shown = actors(state);
   const int count = static_cast<int>(shown.size());
   const float band = (hi.y - lo.y) / static_cast<float>(std::max(count, 1));
   ImDrawList* draw = ImGui::GetWindowDrawList();
@@ -264,7 +264,7 @@ void segment_ticks(const AppState& state, ImVec2 lo, ImVec2 hi, double duration)
   }
 }
 
-// Every figure's ground contacts (figure_contacts.h contact_spans) as two thin translucent bars
+// Every actor's ground contacts (actor_contacts.h contact_spans) as two thin translucent bars
 // in its band of the time slider (lo..hi, bands as segment_ticks): the left foot's in the upper
 // half, the right foot's in the lower, over the playback times where that foot is planted. At
 // least a pixel wide; translucent so the slider's grab stays visible.
@@ -272,7 +272,7 @@ void contact_bars(const AppState& state, ImVec2 lo, ImVec2 hi, double duration) 
   if (!state.view.show_contacts || !state.blend.ready() || duration <= 0.0) return;
   const float inset = 2.0f + 0.5f * ImGui::GetStyle().GrabMinSize;
   const float x0 = lo.x + inset, x1 = hi.x - inset;
-  const std::vector<const Performer*> shown = figures(state);
+  const std::vector<const Performer*> shown = actors(state);
   const int count = static_cast<int>(shown.size());
   const float band = (hi.y - lo.y) / static_cast<float>(std::max(count, 1));
   auto x_at = [&](double t) {
@@ -280,12 +280,12 @@ void contact_bars(const AppState& state, ImVec2 lo, ImVec2 hi, double duration) 
   };
   ImDrawList* draw = ImGui::GetWindowDrawList();
   for (int i = 0; i < count; ++i) {
-    const Performer& figure = *shown[static_cast<size_t>(i)];
-    const ImU32 colour = colour_u32(figure.colour, 0.6f);
+    const Performer& actor = *shown[static_cast<size_t>(i)];
+    const ImU32 colour = colour_u32(actor.colour, 0.6f);
     const float top = lo.y + band * static_cast<float>(i) + 0.1f * band;
     const float bottom = lo.y + band * static_cast<float>(i + 1) - 0.1f * band;
     const float middle = 0.5f * (top + bottom);
-    const auto feet = contact_spans(state, figure);
+    const auto feet = contact_spans(state, actor);
     for (size_t side = 0; side < 2; ++side) {
       const float y0 = side == 0 ? top : middle + 0.5f;
       const float y1 = side == 0 ? middle - 0.5f : bottom;

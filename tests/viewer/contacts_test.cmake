@@ -1,5 +1,5 @@
 # ctest driver: the ground contacts in the headless viewer. The script (written here) shows the
-# demo's blend with the panels hidden, pauses on a frame where every figure has a foot planted,
+# demo's blend with the panels hidden, pauses on a frame where every actor has a foot planted,
 # and takes a screenshot with the contacts shown (the default) and one with `contacts off`.
 #   cmake -DKOSEI=<kosei> -DPNG_CHECK=<png_check> -DOUT_DIR=<dir> -P contacts_test.cmake
 # Asserts: kosei exits 0; the 3D view differs between the two (the rings under the planted feet)
@@ -28,7 +28,7 @@ panel off
 sliders off
 frame_all
 pause
-frame 200   # every figure stands on one foot here
+frame 200   # every actor stands on one foot here
 render 2
 follow off
 screenshot contacts_on.png
@@ -58,6 +58,6 @@ function(png_check image)
 endfunction()
 
 # Measured at 1280x720: about 1000 pixels differ in the view (three rings) and 8300 in the
-# transport bar (the bars of three figures).
+# transport bar (the bars of three actors).
 png_check("${shot_on}" --size ${size} --region ${view_region} --differs "${shot_off}:400")
 png_check("${shot_on}" --size ${size} --region ${transport_region} --differs "${shot_off}:3000")

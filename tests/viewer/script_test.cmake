@@ -5,7 +5,7 @@
 # ratio on performer A (`master ... 1`) and takes a screenshot, then on performer B
 # (`master ... 0`) and takes another, then times a slider drag. Asserts: kosei exits 0 and prints
 # the frame-time median and p99 and the slider latency; both screenshots show both originals;
-# the blend figure changed between them (many differing pixels) while the originals' pixels
+# the blend actor changed between them (many differing pixels) while the originals' pixels
 # (their colours) did not (style and stop poses do not change the timing, so the originals
 # following the blend's clock stay where they are); the graphs PNG holds both performers' speed
 # curves.
@@ -37,7 +37,7 @@ frame_all
 pause
 frame 300
 render 2
-follow off   # frame_all follows travelling figures: the camera would move with the blend
+follow off   # frame_all follows travelling actors: the camera would move with the blend
 master style 1
 master stop_pose 1
 screenshot style_a.png   # every style and stop pose from performer A
@@ -73,7 +73,7 @@ function(png_check image)
   endif()
 endfunction()
 
-# Amber and blue are the originals (performer a, b), lavender e6dbff the blend (figures.h
+# Amber and blue are the originals (performer a, b), lavender e6dbff the blend (actors.h
 # kBlendColour). Measured at 1280x720: about 2100 amber, 4200 blue and 7300 lavender pixels
 # (1200 of those outside the blend's lane: floor lines and shading); 5400 pixels differ between
 # the screenshots, 5000 of them in the blend's lane, and 0 of the originals' pixels. At most 20

@@ -1,5 +1,5 @@
 // The editor's blend (app/editor/blend_editor.h, core/synthesis/ratio_edit.h,
-// app/editor/figures.h): adoption of an analysis, live edits through the incremental synthesiser
+// app/editor/actors.h): adoption of an analysis, live edits through the incremental synthesiser
 // giving what synthesise() gives, the time warp that lets the originals follow the blend, and
 // undo/redo of edits.
 #include <gtest/gtest.h>
@@ -7,8 +7,8 @@
 #include <cmath>
 #include <memory>
 
+#include "app/editor/actors.h"
 #include "app/editor/blend_editor.h"
-#include "app/editor/figures.h"
 #include "app/editor/performers.h"
 #include "core/analysis/analysis.h"
 #include "core/synthesis/ratio_edit.h"
@@ -183,8 +183,8 @@ TEST(RatioEdit, AspectKeysRoundTrip) {
   EXPECT_FALSE(parse_aspect("tempo", unused));
 }
 
-// The blend figure appears in the scene with the adopted blend, and playback follows it.
-TEST(Figures, TheBlendIsAFigureAndTheOriginalsFollowIt) {
+// The blend actor appears in the scene with the adopted blend, and playback follows it.
+TEST(Actors, TheBlendIsAActorAndTheOriginalsFollowIt) {
   AppState state;
   for (const DemoPerformer& p : testing::cached_demo_pair())
     add_performer(state, p.name, "demo", p.motion);
@@ -192,20 +192,20 @@ TEST(Figures, TheBlendIsAFigureAndTheOriginalsFollowIt) {
   ASSERT_TRUE(
       state.blend.adopt(cached_analysis(), performer_ratios(*ratio_shape(*cached_analysis()), 1))
           .ok());
-  sync_blend_figures(state);
-  ASSERT_EQ(figures(state).size(), 3u);
-  EXPECT_EQ(figures(state).back(), &state.blend_figure);
-  EXPECT_EQ(state.blend_figure.motion.frame_count, state.blend.motion().frame_count);
+  sync_blend_actors(state);
+  ASSERT_EQ(actors(state).size(), 3u);
+  EXPECT_EQ(actors(state).back(), &state.blend_actor);
+  EXPECT_EQ(state.blend_actor.motion.frame_count, state.blend.motion().frame_count);
   ASSERT_TRUE(playing_aligned(state));
   // All ratios on performer 1: performer 1's frame is the blend's frame; performer 0 follows
   // through the alignment (its frame differs where the two dancers' timings differ).
   state.playback.time = 300 * state.blend.motion().frame_time;
-  EXPECT_EQ(shown_frame(state, state.blend_figure), 300);
+  EXPECT_EQ(shown_frame(state, state.blend_actor), 300);
   EXPECT_EQ(shown_frame(state, state.performers[1]), 300);
   const int f0 = shown_frame(state, state.performers[0]);
   EXPECT_NEAR(state.blend.performer_frame(0, 300.0), f0, 0.5 + 1e-9);
   state.view.show_blend = false;
-  EXPECT_EQ(figures(state).size(), 2u);
+  EXPECT_EQ(actors(state).size(), 2u);
   state.view.aligned = false;
   EXPECT_EQ(shown_frame(state, state.performers[0]), 300);
 }

@@ -1,5 +1,5 @@
 // Ground contacts in the editor (app/editor/blend_editor.h, app/editor/incremental_cleanup.h,
-// app/scene/figure_contacts.h): the cleaned blend the user sees against the synthesiser's, the
+// app/scene/actor_contacts.h): the cleaned blend the user sees against the synthesiser's, the
 // clean-up toggle, incremental cleaning against a full clean-up, the contacts on the playback
 // clock, the floor markers, and the script commands.
 #include <gtest/gtest.h>
@@ -11,13 +11,13 @@
 #include <sstream>
 #include <string>
 
+#include "app/editor/actors.h"
 #include "app/editor/app_commands.h"
 #include "app/editor/blend_editor.h"
-#include "app/editor/figures.h"
 #include "app/editor/incremental_cleanup.h"
 #include "app/editor/performers.h"
 #include "app/editor/script_runner.h"
-#include "app/scene/figure_contacts.h"
+#include "app/scene/actor_contacts.h"
 #include "app/scene/frame.h"
 #include "app/scene/layout.h"
 #include "app/script/script.h"
@@ -237,7 +237,7 @@ AppState demo_state() {
   state.analysis.result = demo_analysis();
   const RatioShape shape = *ratio_shape(*demo_analysis());
   EXPECT_TRUE(state.blend.adopt(demo_analysis(), uniform_ratios(shape, 0.3, 0.5, 0.5)).ok());
-  sync_blend_figures(state);
+  sync_blend_actors(state);
   return state;
 }
 
@@ -247,16 +247,16 @@ bool in_spans(const std::vector<ContactSpan>& spans, double t) {
   return false;
 }
 
-TEST(FigureContacts, AlignedPerformerContactsFollowTheBlendsClock) {
+TEST(ActorContacts, AlignedPerformerContactsFollowTheBlendsClock) {
   AppState state = demo_state();
   ASSERT_TRUE(playing_aligned(state));
   const double ft = state.blend.motion().frame_time;
   const int n = state.blend.motion().frame_count;
   for (int k = 0; k < 2; ++k) {
-    const Performer& figure = state.performers[static_cast<size_t>(k)];
-    ASSERT_EQ(figure_contacts(state, figure),
+    const Performer& actor = state.performers[static_cast<size_t>(k)];
+    ASSERT_EQ(actor_contacts(state, actor),
               &state.blend.performer_contacts()[static_cast<size_t>(k)]);
-    const auto spans = contact_spans(state, figure);
+    const auto spans = contact_spans(state, actor);
     for (int side = 0; side < 2; ++side) {
       const FootContacts& own =
           state.blend.performer_contacts()[static_cast<size_t>(k)].feet[static_cast<size_t>(side)];
@@ -275,13 +275,13 @@ TEST(FigureContacts, AlignedPerformerContactsFollowTheBlendsClock) {
     }
   }
   // The blend's own contacts are in its frames.
-  const auto blend_spans = contact_spans(state, state.blend_figure);
+  const auto blend_spans = contact_spans(state, state.blend_actor);
   ASSERT_EQ(blend_spans[0].size(), state.blend.contacts()->feet[0].intervals.size());
   EXPECT_DOUBLE_EQ(blend_spans[0][0].start,
                    state.blend.contacts()->feet[0].intervals[0].first * ft);
 }
 
-TEST(FigureContacts, UnalignedPerformersUseTheirOwnClock) {
+TEST(ActorContacts, UnalignedPerformersUseTheirOwnClock) {
   AppState state = demo_state();
   state.view.aligned = false;
   const double fps = demo_analysis()->fps;
@@ -297,35 +297,35 @@ TEST(FigureContacts, UnalignedPerformersUseTheirOwnClock) {
   EXPECT_EQ(contact_frame_now(state, state.performers[0]), (c.first + c.last) / 2);
 }
 
-TEST(FigureContacts, MarkersLieOnTheFloorUnderPlantedFeetOnly) {
+TEST(ActorContacts, MarkersLieOnTheFloorUnderPlantedFeetOnly) {
   AppState state = demo_state();
   const FootContacts& left = state.blend.contacts()->feet[0];
   const ContactInterval c = left.intervals.front();
   const int frame = (c.first + c.last) / 2;
   state.playback.time = frame * state.blend.motion().frame_time;
-  ASSERT_EQ(contact_frame_now(state, state.blend_figure), frame);
+  ASSERT_EQ(contact_frame_now(state, state.blend_actor), frame);
   std::vector<Transform> scratch;
   SceneFrame scene;
   build_scene_frame(state, scratch, scene);
-  world_transforms(state.blend_figure.motion, frame, scratch);
+  world_transforms(state.blend_actor.motion, frame, scratch);
   glm::vec3 under;
   ASSERT_TRUE(
-      foot_marker_point(state.blend_figure, *state.blend.contacts(), 0, scratch, 0.004f, under));
+      foot_marker_point(state.blend_actor, *state.blend.contacts(), 0, scratch, 0.004f, under));
   const glm::vec3 ankle =
-      to_display(state.blend_figure, scratch[static_cast<size_t>(left.heel.joint)].translation);
+      to_display(state.blend_actor, scratch[static_cast<size_t>(left.heel.joint)].translation);
   EXPECT_LT(glm::length(glm::vec2(under.x - ankle.x, under.z - ankle.z)), 0.2f);
   bool found = false;
   for (const ContactMarker& m : scene.contacts) {
     EXPECT_NEAR(m.centre.y, 0.004f, 1e-6f);
     found = found ||
-            (glm::length(m.centre - under) < 1e-5f && m.colour.r == state.blend_figure.colour.r);
+            (glm::length(m.centre - under) < 1e-5f && m.colour.r == state.blend_actor.colour.r);
   }
   EXPECT_TRUE(found);
-  // Every marker belongs to a planted foot: as many as the planted feet of the shown figures.
+  // Every marker belongs to a planted foot: as many as the planted feet of the shown actors.
   size_t planted = 0;
-  for (const Performer* figure : figures(state)) {
-    const int f = contact_frame_now(state, *figure);
-    for (const FootContacts& foot : figure_contacts(state, *figure)->feet)
+  for (const Performer* actor : actors(state)) {
+    const int f = contact_frame_now(state, *actor);
+    for (const FootContacts& foot : actor_contacts(state, *actor)->feet)
       planted += foot.planted[static_cast<size_t>(f)];
   }
   EXPECT_EQ(scene.contacts.size(), planted);

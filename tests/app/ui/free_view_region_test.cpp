@@ -1,5 +1,5 @@
 // The part of the viewport the panels leave to the 3D view (app/ui/panels.h): the camera frames
-// the figures there, so it must leave out every panel that is shown.
+// the actors there, so it must leave out every panel that is shown.
 #include <gtest/gtest.h>
 
 #include "app/ui/blend.h"

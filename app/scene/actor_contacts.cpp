@@ -1,9 +1,9 @@
-#include "app/scene/figure_contacts.h"
+#include "app/scene/actor_contacts.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "app/editor/figures.h"
+#include "app/editor/actors.h"
 #include "app/scene/layout.h"
 #include "core/analysis/analysis.h"
 
@@ -11,9 +11,9 @@ namespace kosei {
 
 namespace {
 
-// The index of `figure` among the performers, or -1 (the blend figure).
-int performer_index(const AppState& state, const Performer& figure) {
-  const auto k = &figure - state.performers.data();
+// The index of `actor` among the performers, or -1 (the blend actor).
+int performer_index(const AppState& state, const Performer& actor) {
+  const auto k = &actor - state.performers.data();
   return k >= 0 && k < static_cast<long>(state.performers.size()) ? static_cast<int>(k) : -1;
 }
 
@@ -43,24 +43,24 @@ bool point_position(const Skeleton& skeleton, std::span<const Transform> world,
 
 }  // namespace
 
-const GroundContacts* figure_contacts(const AppState& state, const Performer& figure) {
+const GroundContacts* actor_contacts(const AppState& state, const Performer& actor) {
   if (!state.blend.ready()) return nullptr;
-  if (&figure == &state.blend_figure) return state.blend.contacts();
-  const int k = performer_index(state, figure);
+  if (&actor == &state.blend_actor) return state.blend.contacts();
+  const int k = performer_index(state, actor);
   const std::vector<GroundContacts>& all = state.blend.performer_contacts();
   if (k < 0 || all.size() != state.performers.size()) return nullptr;
   return &all[static_cast<size_t>(k)];
 }
 
-int contact_frame_now(const AppState& state, const Performer& figure) {
-  const GroundContacts* contacts = figure_contacts(state, figure);
+int contact_frame_now(const AppState& state, const Performer& actor) {
+  const GroundContacts* contacts = actor_contacts(state, actor);
   if (contacts == nullptr || contacts->feet[0].planted.empty()) return -1;
   const int n = static_cast<int>(contacts->feet[0].planted.size());
-  if (&figure == &state.blend_figure) return std::min(shown_frame(state, figure), n - 1);
+  if (&actor == &state.blend_actor) return std::min(shown_frame(state, actor), n - 1);
   const double t = state.playback.time;
   if (playing_aligned(state)) {
     const double blend_frame = t / state.blend.motion().frame_time;
-    return nearest_frame(state.blend.performer_frame(performer_index(state, figure), blend_frame),
+    return nearest_frame(state.blend.performer_frame(performer_index(state, actor), blend_frame),
                          n);
   }
   return nearest_frame(t * state.blend.analysis()->fps, n);
@@ -80,12 +80,12 @@ std::vector<std::uint8_t> aligned_planted(const BlendEditor& blend, int k, int s
 }
 
 std::array<std::vector<ContactSpan>, 2> contact_spans(const AppState& state,
-                                                      const Performer& figure) {
+                                                      const Performer& actor) {
   std::array<std::vector<ContactSpan>, 2> out;
-  const GroundContacts* contacts = figure_contacts(state, figure);
+  const GroundContacts* contacts = actor_contacts(state, actor);
   if (contacts == nullptr) return out;
   const double blend_frame_time = state.blend.motion().frame_time;
-  const int k = performer_index(state, figure);
+  const int k = performer_index(state, actor);
   for (int side = 0; side < 2; ++side) {
     const FootContacts& foot = contacts->feet[static_cast<size_t>(side)];
     if (k < 0)
@@ -99,15 +99,15 @@ std::array<std::vector<ContactSpan>, 2> contact_spans(const AppState& state,
   return out;
 }
 
-bool foot_marker_point(const Performer& figure, const GroundContacts& contacts, int side,
+bool foot_marker_point(const Performer& actor, const GroundContacts& contacts, int side,
                        std::span<const Transform> world, float lift, glm::vec3& out) {
   const FootContacts& foot = contacts.feet[static_cast<size_t>(side)];
-  const Skeleton& skeleton = figure.motion.skeleton;
+  const Skeleton& skeleton = actor.motion.skeleton;
   Vec3 heel, toe;
   if (!point_position(skeleton, world, foot.heel, heel)) return false;
   const Vec3 under =
       point_position(skeleton, world, foot.toe, toe) ? Vec3(0.5 * (heel + toe)) : heel;
-  out = to_display(figure, under);
+  out = to_display(actor, under);
   out.y = lift;
   return true;
 }
